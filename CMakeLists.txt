@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.25)
+project(bdda VERSION 0.1.0 LANGUAGES C CXX)
+
+# Debian's libsystemc 2.3.4 is built as C++17 (sc_api_version_2_3_4_cxx201703L):
+# any other standard fails to link, so the whole project is C++17.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(BDDA_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(BDDA_BUILD_BENCH "Build the Google Benchmarks in bench/" ON)
+
+set(THREADS_PREFER_PTHREAD_FLAG ON)
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(GTest REQUIRED)
+find_package(PkgConfig REQUIRED)
+
+# Warnings as errors on our own code only (never on generated or third-party code).
+add_library(bdda_warnings INTERFACE)
+target_compile_options(bdda_warnings INTERFACE -Wall -Wextra -Werror)
+
+if(BDDA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+enable_testing()
+
+# Parts call bdda_cli_link(lib...) so that the bdda CLI links their libraries.
+function(bdda_cli_link)
+  set_property(GLOBAL APPEND PROPERTY BDDA_CLI_LIBRARIES ${ARGN})
+endfunction()
+include(GoogleTest)
+
+add_subdirectory(src)
+foreach(part sc_models rtl testbench firmware)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()
+add_subdirectory(apps)
+add_subdirectory(tests)
+if(BDDA_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

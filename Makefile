@@ -1,0 +1,23 @@
+# Thin wrapper: the README's two commands are `make paper` and `make test`.
+PRESET ?= default
+JOBS ?= $(shell nproc)
+
+.PHONY: all build test paper setup clean
+
+all: build
+
+setup:
+	@scripts/setup
+
+build: setup
+	@cmake --preset $(PRESET) >/dev/null
+	@cmake --build --preset $(PRESET) -j $(JOBS)
+
+test: build
+	@ctest --preset $(PRESET)
+
+paper: build
+	@build/bin/bdda paper
+
+clean:
+	rm -rf build build-debug build-asan

@@ -1,0 +1,5 @@
+file(GLOB golden_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(golden_tests ${golden_tests})
+target_link_libraries(golden_tests PRIVATE bdda_golden bdda_warnings GTest::gtest_main fmt::fmt)
+target_compile_definitions(golden_tests PRIVATE BDDA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(golden_tests PROPERTIES LABELS golden)
