@@ -25,6 +25,15 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(GTest REQUIRED)
 find_package(PkgConfig REQUIRED)
+# Debian's SystemC has no CMake package: pkg-config (../shared/reference/cosim.md §4.2).
+pkg_check_modules(SYSTEMC REQUIRED IMPORTED_TARGET systemc)
+add_library(bdda_systemc INTERFACE)
+target_link_libraries(bdda_systemc INTERFACE PkgConfig::SYSTEMC Threads::Threads)
+# SystemC headers are not -Werror clean: include them as system headers.
+get_target_property(systemc_includes PkgConfig::SYSTEMC INTERFACE_INCLUDE_DIRECTORIES)
+if(systemc_includes)
+  target_include_directories(bdda_systemc SYSTEM INTERFACE ${systemc_includes})
+endif()
 
 # Warnings as errors on our own code only (never on generated or third-party code).
 add_library(bdda_warnings INTERFACE)
