@@ -52,7 +52,15 @@ void Dda::skip(std::uint32_t k) {
 }
 
 std::vector<Point> dda_entries(const Point& start, const std::vector<Point>& blocks) {
-  std::vector<Point> entries{start};
+  std::size_t total = 1;
+  Point a = start;
+  for (const auto& end : blocks) {
+    total += block_geometry(a, end).length;
+    a = end;
+  }
+  std::vector<Point> entries;
+  entries.reserve(total);
+  entries.push_back(start);
   Dda dda(start);
   for (const auto& end : blocks) {
     dda.load(end);
