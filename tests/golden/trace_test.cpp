@@ -11,7 +11,7 @@
 #include "bdda/golden/dda.h"
 #include "bdda/golden/feed_filter.h"
 #include "bdda/golden/methods.h"
-#include "sha256.h"
+#include "bdda/golden/sha256.h"
 
 using namespace bdda;
 
@@ -28,9 +28,9 @@ std::string csv(const Trace& t) {
 }  // namespace
 
 TEST(Sha256, KnownVectors) {
-  EXPECT_EQ(test::sha256_hex("abc"),
+  EXPECT_EQ(sha256_hex("abc"),
             "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
-  EXPECT_EQ(test::sha256_hex(""),
+  EXPECT_EQ(sha256_hex(""),
             "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
 }
 
@@ -44,7 +44,7 @@ TEST(BufferedDda, PaperCaseIsTheContractTrace) {
   EXPECT_EQ(t.samples[1], (Sample{2, {-53, -53, 0}, 50}));
   EXPECT_EQ(t.samples[2], (Sample{3, {-106, -106, 0}, 75}));
   EXPECT_EQ(t.samples.back(), (Sample{3176, {0, 0, 0}, 7}));
-  EXPECT_EQ(test::sha256_hex(csv(t)),
+  EXPECT_EQ(sha256_hex(csv(t)),
             "0b6302edd0577f262466a53f39fc89e1e73810df547aa676ca61287ce03ff2c8");
 }
 

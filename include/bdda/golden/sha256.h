@@ -1,11 +1,11 @@
-// A small SHA-256 (FIPS 180-4) so the tests can check the contract's trace digest.
+// SHA-256 (FIPS 180-4) of a byte string, for the contract's trace digest (contract §4).
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <string>
 
-namespace bdda::test {
+namespace bdda {
 
 inline std::string sha256_hex(const std::string& data) {
   static const std::uint32_t k[64] = {
@@ -58,4 +58,4 @@ inline std::string sha256_hex(const std::string& data) {
   return out;
 }
 
-}  // namespace bdda::test
+}  // namespace bdda

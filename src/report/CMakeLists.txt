@@ -1,0 +1,6 @@
+# The paper reproduction report: plots (gnuplot) and the Markdown table.
+file(GLOB report_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(bdda_report STATIC ${report_sources})
+target_include_directories(bdda_report PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(bdda_report PUBLIC bdda_golden PRIVATE bdda_warnings fmt::fmt)
+bdda_cli_link(bdda_report)
