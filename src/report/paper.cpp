@@ -121,8 +121,12 @@ void plot_or_note(const std::string& dir, const Plot& plot, std::ostringstream& 
 void write_zoom(const std::string& dir, const StepResult& step, std::int32_t feed, int taps,
                 std::ostringstream& md) {
   const Run& bd = step.runs.at(Method::kBufferedDda);
-  const Point c = bd.summary.chord_max_position;
-  const double half = 0.6 * feed;  // BLU around the worst tick
+  // Centre on the worst tick's stretch R(t-1)..R(t).
+  const auto worst = static_cast<std::size_t>(bd.summary.chord_max_tick - 1);
+  const Point end = bd.trace.samples.at(worst).r;
+  const Point begin = worst > 0 ? bd.trace.samples[worst - 1].r : step.program.points[0];
+  const Point c = {(begin[0] + end[0]) / 2, (begin[1] + end[1]) / 2, 0};
+  const double half = 0.75 * feed;  // BLU around the stretch
   auto inside = [&](const Point& p) {
     return std::fabs(p[0] - c[0]) <= half && std::fabs(p[1] - c[1]) <= half;
   };
@@ -161,7 +165,7 @@ void write_zoom(const std::string& dir, const StepResult& step, std::int32_t fee
   Plot plot;
   plot.png = "fig18_zoom.png";
   plot.title = fmt::format("Fig. 18: worst chord of the buffered DDA ({:.2f} um at {}), du = {}",
-                           bd.summary.chord_max_um, fmt_pos(c), du_tag(step.du));
+                           bd.summary.chord_max_um, fmt_pos(end), du_tag(step.du));
   plot.xlabel = "X (um)";
   plot.ylabel = "Y (um)";
   plot.extra = "# axes not to scale, so that a few um of chord are visible";
