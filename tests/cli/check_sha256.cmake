@@ -1,0 +1,5 @@
+# cmake -DFILE=... -DEXPECTED=... -P check_sha256.cmake
+file(SHA256 ${FILE} actual)
+if(NOT actual STREQUAL EXPECTED)
+  message(FATAL_ERROR "${FILE}: sha256 ${actual}, expected ${EXPECTED}")
+endif()
