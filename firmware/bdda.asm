@@ -1,0 +1,599 @@
+/* bdda firmware: the buffered DDA of Chang (2005) on the ADSP-21062 motion-control board.
+ *
+ *   MAIN  takes blocks from the DPRAM block ring, runs the segment processor (deltas, oversize
+ *         check, integer length by an exact integer square root) and the DDA, and pushes every
+ *         1-BLU point into the ring buffer of B entries (contract §3, §5).
+ *   ISR   (IRQ2, the board's 2 ms timer) runs the feed filter and picks buffer[r] (contract §4),
+ *         posts the sample (R, v) to the DPRAM sample ring, counts underruns.
+ *   IRQ1  (the DPRAM's INT_R mailbox) latches the host's command for MAIN.
+ *
+ * Register partition (no saving on interrupt entry; ASTAT and MODE1 are pushed by the
+ * hardware for IRQ0-2, sharc.md §7.3):
+ *   MAIN: R0-R7, I0-I3, M0-M3, I8/M8/L8/B8, LCNTR;  ISRs: R8-R15, I4-I7, M4-M7.
+ * DDA state during a block (contract §3, with u = q - l so the test is a sign test):
+ *   R0/R1/R2 = u of X/Y/Z in [-l, 0), R3/R4/R5 = |d|, R6 = l,
+ *   I1/I2/I3 = the DDA position a (a DAG register, so that "a += sign(d)" is a MODIFY that
+ *   leaves the ALU flags of "u += |d|" intact for the paired conditional), M1/M2/M3 = sign(d).
+ *   I8 = ring write pointer (circular, B8 = ring, L8 = 3B; each entry is X, Y, Z).
+ */
+#include "dpram_protocol.h"
+
+#define RING_ENTRIES 8192          /* B: a power of two (contract §5) */
+#define RING_WORDS 24576           /* 3 B words */
+#define RING_MASK 8191
+#define RING_HALF 4096             /* motion starts with B/2 entries buffered */
+#define HIST_MAX 1024              /* 2^DP_TAPS_LOG2_MAX */
+#define DP(w) (DP_DSP_BASE + (w))  /* DSP address of DPRAM word w */
+#define WAIT_REG 0x02              /* IOP register WAIT (sharc.md §8.2) */
+/* WAIT: bank MS0 (the DPRAM) with 1 internal wait state (EB0WM = 01, EB0WS = 1); the other
+ * fields keep their reset value 0x21AD6B5A (sharc.md §8.3). */
+#define WAIT_VALUE 0x21AD6B45
+#define IRQ2_EDGE 0x4              /* MODE2.IRQ2E: the timer pulse is an edge */
+#define IMASK_IRQS 0xC0            /* IRQ2I (bit 6, timer) and IRQ1I (bit 7, mailbox) */
+#define IRPTEN 0x1000              /* MODE1 bit 12 */
+
+/* Internal memory: 48-bit code in block 0; in block 1 the ring buffer, then the variables. */
+.MEMORY/DM/DATA/BEGIN=0x28000/END=0x2DFFF seg_ring;
+.MEMORY/DM/DATA/BEGIN=0x2E000/END=0x2FFFF seg_dmda;
+
+.SEGMENT/DM seg_ring;
+.VAR ring[RING_WORDS];
+.ENDSEG;
+
+.SEGMENT/DM seg_dmda;
+.VAR v_state = DP_ST_BOOT;  /* DP_ST_* */
+.VAR v_cmd = 0;             /* last command from the mailbox, 0 when consumed */
+.VAR v_written = 0;         /* w: DDA steps written (entries 1..w are valid) */
+.VAR v_end = 0;             /* E: MAIN has finished the last block */
+.VAR v_total = 0;           /* L, valid once E is set */
+.VAR v_r = 0;               /* r: the ISR's filtered position */
+.VAR v_rraw = 0;            /* r_raw */
+.VAR v_sum = 0;             /* S */
+.VAR v_frac = 0;            /* frac */
+.VAR v_feed = 0;            /* F, BLU per tick */
+.VAR v_shift = 0;           /* -n, for v = t >> n */
+.VAR v_tapmask = 0;         /* N - 1 */
+.VAR v_underruns = 0;
+.VAR v_error = 0;           /* DP_E_* written to DP_ERROR */
+.VAR v_ticks = 0;           /* samples produced */
+.VAR v_smp_wr = 0;          /* samples posted (mod 65536 in the DPRAM) */
+.VAR v_blk_rd = 0;          /* blocks consumed */
+.VAR v_nblocks = 0;         /* blocks in the program */
+.VAR v_left = 0;            /* DDA steps left in the current block */
+.VAR v_spill = 0;           /* R5 while the chunk size is worked out */
+.VAR v_p0[3];               /* start position */
+.VAR v_end_pt[3];           /* end point of the current block */
+.VAR v_hist[HIST_MAX];      /* the filter's last N raw speeds */
+.ENDSEG;
+
+/* ---- Interrupt vector table (sharc.md §7.1: 4 words per vector from 0x20000) -------------- */
+.SEGMENT/PM seg_rth;
+        NOP; NOP; NOP; NOP;                 /* 0x00 EMUI */
+        NOP; JUMP start; NOP; NOP;          /* 0x04 RSTI */
+        NOP; NOP; NOP; NOP;                 /* 0x08 reserved */
+        RTI; NOP; NOP; NOP;                 /* 0x0C SOVFI */
+        RTI; NOP; NOP; NOP;                 /* 0x10 TMZHI (internal timer, unused) */
+        RTI; NOP; NOP; NOP;                 /* 0x14 VIRPTI */
+        JUMP timer_isr; NOP; NOP; NOP;      /* 0x18 IRQ2I: the board's 2 ms timer */
+        JUMP mailbox_isr; NOP; NOP; NOP;    /* 0x1C IRQ1I: DPRAM INT_R */
+        RTI; NOP; NOP; NOP;                 /* 0x20 IRQ0I */
+        RTI; NOP; NOP; NOP;                 /* 0x24 reserved */
+        RTI; NOP; NOP; NOP;                 /* 0x28 SPR0I */
+        RTI; NOP; NOP; NOP;                 /* 0x2C SPR1I */
+        RTI; NOP; NOP; NOP;                 /* 0x30 SPT0I */
+        RTI; NOP; NOP; NOP;                 /* 0x34 SPT1I */
+        RTI; NOP; NOP; NOP;                 /* 0x38 LP2I */
+        RTI; NOP; NOP; NOP;                 /* 0x3C LP3I */
+        RTI; NOP; NOP; NOP;                 /* 0x40 EP0I */
+        RTI; NOP; NOP; NOP;                 /* 0x44 EP1I */
+        RTI; NOP; NOP; NOP;                 /* 0x48 EP2I */
+        RTI; NOP; NOP; NOP;                 /* 0x4C EP3I */
+        RTI; NOP; NOP; NOP;                 /* 0x50 LSRQI */
+        RTI; NOP; NOP; NOP;                 /* 0x54 CB7I */
+        RTI; NOP; NOP; NOP;                 /* 0x58 CB15I */
+        RTI; NOP; NOP; NOP;                 /* 0x5C TMZLI */
+        RTI; NOP; NOP; NOP;                 /* 0x60 FIXI */
+        RTI; NOP; NOP; NOP;                 /* 0x64 FLTOI */
+        RTI; NOP; NOP; NOP;                 /* 0x68 FLTUI */
+        RTI; NOP; NOP; NOP;                 /* 0x6C FLTII */
+        RTI; NOP; NOP; NOP;                 /* 0x70 SFT0I */
+        RTI; NOP; NOP; NOP;                 /* 0x74 SFT1I */
+        RTI; NOP; NOP; NOP;                 /* 0x78 SFT2I */
+        RTI; NOP; NOP; NOP;                 /* 0x7C SFT3I */
+.ENDSEG;
+
+.SEGMENT/PM seg_pmco;
+
+/* ==== Reset ================================================================================ */
+start:
+        R0 = WAIT_VALUE;
+        DM(WAIT_REG) = R0;
+        L0 = 0; L1 = 0; L2 = 0; L3 = 0; L4 = 0; L5 = 0; L6 = 0; L7 = 0;
+        M0 = 1; M4 = 0; M5 = 1;
+        M8 = 1; L8 = RING_WORDS; B8 = ring;
+        /* Publish the DPRAM geometry and the initial status words; DP_MAGIC last. */
+        R0 = 0;
+        DM(DP(DP_ERROR)) = R0; DM(DP(DP_ERROR_ARG)) = R0; DM(DP(DP_UNDERRUNS)) = R0;
+        DM(DP(DP_TICKS_LO)) = R0; DM(DP(DP_TICKS_HI)) = R0;
+        DM(DP(DP_BLK_RD)) = R0; DM(DP(DP_SMP_WR)) = R0;
+        R0 = DP_BLK_RING_BASE;  DM(DP(DP_BLK_BASE)) = R0;
+        R0 = DP_BLK_RING_SLOTS; DM(DP(DP_BLK_SLOTS)) = R0;
+        R0 = DP_SMP_RING_BASE;  DM(DP(DP_SMP_BASE)) = R0;
+        R0 = DP_SMP_RING_SLOTS; DM(DP(DP_SMP_SLOTS)) = R0;
+        R0 = DP_VERSION_VALUE;  DM(DP(DP_VERSION)) = R0;
+        R0 = DP_ST_READY; DM(v_state) = R0; DM(DP(DP_STATUS)) = R0;
+        R0 = DP_MAGIC_VALUE;    DM(DP(DP_MAGIC)) = R0;
+        R0 = DP_NOTE_READY;     DM(DP(DP_MBOX_TO_HOST)) = R0;
+        /* Interrupts: the timer pin is edge-sensitive, the mailbox (INT_R) level-sensitive. */
+        BIT SET MODE2 IRQ2_EDGE;
+        BIT SET IMASK IMASK_IRQS;
+        BIT SET MODE1 IRPTEN;
+
+/* ---- Wait for cycle start ------------------------------------------------------------------ */
+wait_start:
+        IDLE;
+        R0 = DM(v_cmd);
+        R0 = PASS R0;
+        IF EQ JUMP wait_start;
+        R1 = 0; DM(v_cmd) = R1;
+        R1 = DP_CMD_START;
+        COMP(R0, R1);
+        IF EQ JUMP load_params;
+        R1 = DP_CMD_ABORT;
+        COMP(R0, R1);
+        IF EQ JUMP abort;
+        R0 = DP_E_COMMAND; R1 = 0;
+        JUMP fatal;
+
+/* ---- Parameters under semaphore DP_SEM_PARAMS (board.md §A.4: write 0, owned on reading 0) - */
+load_params:
+        CALL take_params_sem;
+        R0 = DM(DP(DP_PAR_P0_X_LO)); R1 = DM(DP(DP_PAR_P0_X_HI));
+        R0 = R0 OR LSHIFT R1 BY 16;
+        DM(v_p0) = R0; I1 = R0;
+        R0 = DM(DP(DP_PAR_P0_Y_LO)); R1 = DM(DP(DP_PAR_P0_Y_HI));
+        R0 = R0 OR LSHIFT R1 BY 16;
+        DM(v_p0 + 1) = R0; I2 = R0;
+        R0 = DM(DP(DP_PAR_P0_Z_LO)); R1 = DM(DP(DP_PAR_P0_Z_HI));
+        R0 = R0 OR LSHIFT R1 BY 16;
+        DM(v_p0 + 2) = R0; I3 = R0;
+        R2 = DM(DP(DP_PAR_FEED));
+        R3 = DM(DP(DP_PAR_TAPS_LOG2));
+        R0 = DM(DP(DP_PAR_NBLOCKS_LO)); R1 = DM(DP(DP_PAR_NBLOCKS_HI));
+        R0 = R0 OR LSHIFT R1 BY 16;
+        DM(v_nblocks) = R0;
+        R0 = 1;
+        DM(DP(DP_SEM_WINDOW + DP_SEM_PARAMS)) = R0;     /* release */
+        /* Check: 1 <= F <= DP_FEED_MAX, n <= DP_TAPS_LOG2_MAX. */
+        R1 = 0;
+        R0 = DP_E_PARAM;
+        R2 = PASS R2;
+        IF EQ JUMP fatal;
+        R7 = DP_TAPS_LOG2_MAX;
+        COMP(R3, R7);
+        IF GT JUMP fatal;
+        R0 = DP_E_FEED_BUDGET;
+        R7 = DP_FEED_MAX;
+        COMP(R2, R7);
+        IF GT JUMP fatal;
+        DM(v_feed) = R2;
+        R7 = -R3;                       /* v = t >> n is ASHIFT t BY -n */
+        DM(v_shift) = R7;
+        R7 = 1;
+        R7 = LSHIFT R7 BY R3;           /* N */
+        R6 = R7 - 1;
+        DM(v_tapmask) = R6;
+        /* Filter state: r_raw = S = frac = r = 0, k = 0, hist = 0 (contract §4). */
+        R0 = 0;
+        DM(v_rraw) = R0; DM(v_sum) = R0; DM(v_frac) = R0; DM(v_r) = R0;
+        DM(v_written) = R0; DM(v_end) = R0; DM(v_total) = R0; DM(v_blk_rd) = R0;
+        DM(v_ticks) = R0; DM(v_smp_wr) = R0; DM(v_underruns) = R0;
+        B5 = v_hist;                    /* also sets I5 */
+        LCNTR = HIST_MAX, DO clear_hist UNTIL LCE;
+clear_hist:     DM(I5, M5) = R0;
+        B5 = v_hist;
+        L5 = R7;                        /* circular over the N taps */
+        /* Entry 0 of the ring buffer is P0 (contract §3). */
+        I8 = ring;
+        PM(I8, M8) = I1;
+        PM(I8, M8) = I2;
+        PM(I8, M8) = I3;
+        R0 = DP_ST_FILLING; DM(v_state) = R0; DM(DP(DP_STATUS)) = R0;
+
+/* ==== MAIN: block intake ==================================================================== */
+next_block:
+        CALL service_command;
+        R0 = DM(v_blk_rd);
+        R1 = DM(v_nblocks);
+        COMP(R0, R1);
+        IF EQ JUMP program_done;
+wait_block:
+        R1 = DM(DP(DP_BLK_WR));
+        R1 = R1 - R0;                           /* occupancy, mod 65536 */
+        R1 = FEXT R1 BY 0:16;                   /* a shifter op: it sets SZ, not AZ */
+        IF NOT SZ JUMP have_block;
+        IDLE;                                   /* no block waiting: sleep to the next tick */
+        CALL service_command;
+        R0 = DM(v_blk_rd);
+        JUMP wait_block;
+have_block:
+        R2 = DP_BLK_RING_SLOTS;
+        COMP(R1, R2);
+        IF GT JUMP stream_error;
+        /* Slot address: DP(DP_BLK_RING_BASE) + 6 (blk_rd mod slots). */
+        R1 = DP_BLK_RING_SLOTS - 1;
+        R1 = R0 AND R1;
+        R2 = R1 + R1;
+        R1 = R2 + R1;
+        R1 = R1 + R1;
+        R2 = DP(DP_BLK_RING_BASE);
+        R1 = R1 + R2;
+        I0 = R1;
+        R1 = DM(I0, M0); R2 = DM(I0, M0);
+        R1 = R1 OR LSHIFT R2 BY 16;
+        R2 = DM(I0, M0); R3 = DM(I0, M0);
+        R2 = R2 OR LSHIFT R3 BY 16;
+        R3 = DM(I0, M0); R4 = DM(I0, M0);
+        R3 = R3 OR LSHIFT R4 BY 16;
+        R0 = R0 + 1;                            /* the slot is read: hand it back */
+        DM(v_blk_rd) = R0;
+        DM(DP(DP_BLK_RD)) = R0;
+
+/* ---- Segment processor (contract §3): d = end - a, |d| <= 32767, l = round(sqrt(s)) -------- */
+        R7 = I1;
+        R1 = R1 - R7;                           /* dx */
+        IF AV JUMP oversize;
+        R7 = I2;
+        R2 = R2 - R7;                           /* dy */
+        IF AV JUMP oversize;
+        R7 = I3;
+        R3 = R3 - R7;                           /* dz */
+        IF AV JUMP oversize;
+        R7 = ASHIFT R1 BY -31;                  /* sign(d) as -1 / +1 (it does not matter at 0) */
+        R7 = BSET R7 BY 0;
+        M1 = R7;
+        R7 = ASHIFT R2 BY -31;
+        R7 = BSET R7 BY 0;
+        M2 = R7;
+        R7 = ASHIFT R3 BY -31;
+        R7 = BSET R7 BY 0;
+        M3 = R7;
+        R6 = DP_BLOCK_DELTA_MAX;
+        R3 = ABS R3;
+        COMP(R3, R6);
+        IF GT JUMP oversize;
+        R4 = ABS R2;
+        COMP(R4, R6);
+        IF GT JUMP oversize;
+        R5 = ABS R1;
+        COMP(R5, R6);
+        IF GT JUMP oversize;
+        /* Now R5 = |dx|, R4 = |dy|, R3 = |dz|: put them where the DDA wants them. */
+        R0 = PASS R3;
+        R3 = PASS R5;
+        R5 = PASS R0;
+        R0 = R3 * R3 (UUI);                     /* s = dx^2 + dy^2 + dz^2 < 2^32 */
+        R1 = R4 * R4 (UUI);
+        R0 = R0 + R1;
+        R1 = R5 * R5 (UUI);
+        R0 = R0 + R1;
+        /* Exact floor square root, one result bit per pass (digit-by-digit method): */
+        /*   R0 = s (becomes the remainder s - r^2), R6 = r, R7 = the current bit. */
+        R6 = 0;
+        R7 = 0x40000000;
+        LCNTR = 16, DO sqrt_pass UNTIL LCE;
+            R1 = R6 + R7;
+            R2 = R0 - R1;                       /* AC = 1 iff s >= r + bit (unsigned) */
+            R6 = LSHIFT R6 BY -1;               /* the shifter leaves AC alone */
+            IF AC R6 = R6 + R7, R0 = R2;
+sqrt_pass:  R7 = LSHIFT R7 BY -2;
+        COMP(R0, R6);                           /* round: l = r + 1 iff s - r^2 > r */
+        IF GT R6 = R6 + 1;
+        R6 = PASS R6;
+        IF EQ JUMP next_block;                  /* l = 0: no motion, nothing written */
+        DM(v_left) = R6;
+        R0 = LSHIFT R6 BY -1;                   /* u = floor(l/2) - l */
+        R0 = R0 - R6;
+        R1 = PASS R0;
+        R2 = PASS R0;
+
+/* ---- DDA in chunks that fit the ring (contract §5: write n only while n - r <= B - 1) ------ */
+/* R7 and (spilled) R5 do the bookkeeping; every chunk runs one of four loops, chosen by the
+ * axes that move: with an axis standing still the loop skips its add-and-compare. */
+dda_chunk:
+        DM(v_spill) = R5;
+        R7 = DM(v_r);
+        R5 = DM(v_written);
+        R7 = R7 - R5;
+        R5 = RING_ENTRIES;
+        R7 = R7 + R5;                           /* free = r + B - w */
+        R5 = DM(v_left);
+        R7 = MIN(R7, R5);                       /* chunk = min(steps left, free) */
+        IF GT JUMP chunk_go;
+        R5 = DM(v_spill);
+        IDLE;                                   /* ring full: sleep to the next tick */
+        JUMP dda_chunk;
+chunk_go:
+        R5 = R5 - R7;
+        DM(v_left) = R5;
+        R5 = DM(v_spill);
+        R5 = PASS R5;
+        IF EQ JUMP chunk_xy;
+        R3 = PASS R3;
+        IF EQ JUMP chunk_yz;
+        R4 = PASS R4;
+        IF EQ JUMP chunk_xz;
+
+        /* Three moving axes: 7 cycles per step. */
+        LCNTR = R7, DO xyz_end UNTIL LCE;
+            R0 = R0 + R3;
+            IF GE R0 = R0 - R6, MODIFY(I1, M1);
+            R1 = R1 + R4, PM(I8, M8) = I1;
+            IF GE R1 = R1 - R6, MODIFY(I2, M2);
+            R2 = R2 + R5, PM(I8, M8) = I2;
+            IF GE R2 = R2 - R6, MODIFY(I3, M3);
+xyz_end:    PM(I8, M8) = I3;
+        JUMP chunk_done;
+
+chunk_xy:                                       /* Z stands still: 6 cycles per step */
+        LCNTR = R7, DO xy_end UNTIL LCE;
+            R0 = R0 + R3;
+            IF GE R0 = R0 - R6, MODIFY(I1, M1);
+            R1 = R1 + R4, PM(I8, M8) = I1;
+            IF GE R1 = R1 - R6, MODIFY(I2, M2);
+            PM(I8, M8) = I2;
+xy_end:     PM(I8, M8) = I3;
+        JUMP chunk_done;
+
+chunk_yz:                                       /* X stands still: 5 cycles per step */
+        LCNTR = R7, DO yz_end UNTIL LCE;
+            R1 = R1 + R4, PM(I8, M8) = I1;
+            IF GE R1 = R1 - R6, MODIFY(I2, M2);
+            R2 = R2 + R5, PM(I8, M8) = I2;
+            IF GE R2 = R2 - R6, MODIFY(I3, M3);
+yz_end:     PM(I8, M8) = I3;
+        JUMP chunk_done;
+
+chunk_xz:                                       /* Y stands still: 6 cycles per step */
+        LCNTR = R7, DO xz_end UNTIL LCE;
+            R0 = R0 + R3;
+            IF GE R0 = R0 - R6, MODIFY(I1, M1);
+            R2 = R2 + R5, PM(I8, M8) = I1;
+            PM(I8, M8) = I2;
+            IF GE R2 = R2 - R6, MODIFY(I3, M3);
+xz_end:     PM(I8, M8) = I3;
+
+chunk_done:
+        DM(v_spill) = R5;
+        R5 = DM(v_written);
+        R5 = R5 + R7;
+        DM(v_written) = R5;                     /* publish w only after the entries are in */
+        R5 = DM(v_left);
+        R5 = PASS R5;
+        R5 = DM(v_spill);
+        IF NE JUMP dda_chunk;
+        JUMP next_block;
+
+/* ---- End of the program: E is set and L is known (contract §4 step 1) --------------------- */
+program_done:
+        R1 = DM(DP(DP_BLK_WR));                 /* a block past NBLOCKS breaks the stream */
+        R1 = R1 - R0;
+        R1 = FEXT R1 BY 0:16;
+        IF NOT SZ JUMP stream_error;
+        R0 = DM(v_written);
+        DM(v_total) = R0;
+        R0 = 1;
+        DM(v_end) = R0;                         /* after L: the ISR reads E, then L */
+wait_end:
+        IDLE;
+        CALL service_command;
+        JUMP wait_end;
+
+/* ---- Commands that arrive during motion ---------------------------------------------------- */
+/* DP_CMD_FEED: reread F under the semaphore; DP_CMD_ABORT: stop. Uses R0-R2. */
+service_command:
+        R0 = DM(v_cmd);
+        R0 = PASS R0;
+        IF EQ RTS;
+        R1 = 0; DM(v_cmd) = R1;
+        R1 = DP_CMD_ABORT;
+        COMP(R0, R1);
+        IF EQ JUMP abort;
+        R1 = DP_CMD_FEED;
+        COMP(R0, R1);
+        IF NE JUMP bad_command;
+        CALL take_params_sem;
+        R2 = DM(DP(DP_PAR_FEED));
+        R0 = 1;
+        DM(DP(DP_SEM_WINDOW + DP_SEM_PARAMS)) = R0;
+        R1 = 0;
+        R0 = DP_E_PARAM;
+        R2 = PASS R2;
+        IF EQ JUMP fatal;
+        R0 = DP_E_FEED_BUDGET;
+        R1 = DP_FEED_MAX;
+        COMP(R2, R1);
+        R1 = 0;
+        IF GT JUMP fatal;
+        DM(v_feed) = R2;
+        RTS;
+bad_command:
+        R0 = DP_E_COMMAND; R1 = 0;
+        JUMP fatal;
+
+/* Request semaphore DP_SEM_PARAMS and spin until it is ours (the host holds it for a few words
+ * only). Uses R0. */
+take_params_sem:
+        R0 = 0;
+        DM(DP(DP_SEM_WINDOW + DP_SEM_PARAMS)) = R0;
+sem_poll:
+        R0 = DM(DP(DP_SEM_WINDOW + DP_SEM_PARAMS));
+        R0 = FEXT R0 BY 0:1;
+        IF NOT SZ JUMP sem_poll;
+        RTS;
+
+/* ---- Faults: the documented error code, status ERROR, notice; then nothing moves ---------- */
+abort:
+        R0 = DP_E_ABORTED; R1 = 0;
+        JUMP fatal;
+oversize:
+        R0 = DP_E_BLOCK_OVERSIZE;
+        R1 = DM(v_blk_rd);
+        R1 = R1 - 1;                            /* index of the block just read */
+        JUMP fatal;
+stream_error:
+        R0 = DP_E_BLOCK_STREAM;
+        R1 = DM(v_blk_rd);
+/* R0 = code, R1 = argument. */
+fatal:
+        BIT CLR MODE1 IRPTEN;                   /* the ISR must not post past the fault */
+        NOP;
+        DM(v_error) = R0;
+        DM(DP(DP_ERROR)) = R0;
+        DM(DP(DP_ERROR_ARG)) = R1;
+        R0 = DP_ST_ERROR; DM(v_state) = R0; DM(DP(DP_STATUS)) = R0;
+        R0 = DP_NOTE_ERROR; DM(DP(DP_MBOX_TO_HOST)) = R0;
+        BIT SET MODE1 IRPTEN;                   /* keep serving the mailbox; the ISR is idle */
+halt:
+        IDLE;
+        JUMP halt;
+
+/* ==== Timer ISR: feed filter and selection, one run per tick (contract §4) ================ */
+timer_isr:
+        R8 = DM(v_state);
+        R9 = DP_ST_MOVING;
+        COMP(R8, R9);
+        IF EQ JUMP tick;
+        R9 = DP_ST_FILLING;
+        COMP(R8, R9);
+        IF NE RTI;                              /* READY, DONE, ERROR: no motion */
+        /* Motion starts on the first tick with B/2 entries buffered or E set (contract §5). */
+        R8 = DM(v_end);
+        R8 = PASS R8;
+        IF NE JUMP start_motion;
+        R8 = DM(v_written);
+        R9 = RING_HALF;
+        COMP(R8, R9);
+        IF LT RTI;
+start_motion:
+        R8 = DP_ST_MOVING; DM(v_state) = R8; DM(DP(DP_STATUS)) = R8;
+tick:
+        /* 1. avail = (E ? L : w) - r_raw; v_raw = min(F, avail); underrun if !E, avail < F. */
+        R11 = DM(v_feed);
+        R10 = DM(v_rraw);
+        R8 = DM(v_end);
+        R8 = PASS R8;
+        IF NE JUMP tick_known_end;
+        R9 = DM(v_written);
+        R12 = R9 - R10;
+        COMP(R12, R11);
+        IF GE JUMP tick_filter;
+        R13 = DM(v_underruns);                 /* the real-time budget was missed */
+        R13 = R13 + 1;
+        DM(v_underruns) = R13;
+        R14 = 0xFFFF;
+        R13 = MIN(R13, R14);
+        DM(DP(DP_UNDERRUNS)) = R13;
+        R13 = DM(v_error);
+        R13 = PASS R13;
+        IF NE JUMP tick_filter;
+        R13 = DP_E_UNDERRUN;
+        DM(v_error) = R13;
+        DM(DP(DP_ERROR)) = R13;
+        JUMP tick_filter;
+tick_known_end:
+        R9 = DM(v_total);
+        R12 = R9 - R10;
+tick_filter:
+        R12 = MIN(R12, R11);                    /* v_raw */
+        /* 2. r_raw += v_raw; S += v_raw - hist[k]; hist[k] = v_raw; k = (k + 1) mod N */
+        R10 = R10 + R12;
+        DM(v_rraw) = R10;
+        R13 = DM(M4, I5);                       /* hist[k] (pre-modify by 0: no update) */
+        R14 = DM(v_sum);
+        R14 = R14 + R12;
+        R14 = R14 - R13, DM(I5, M5) = R12;      /* circular over N: k advances mod N */
+        DM(v_sum) = R14;
+        /* 3. t = frac + S; v = t >> n; frac = t & (N - 1); r += v */
+        R13 = DM(v_frac);
+        R14 = R14 + R13;
+        R13 = DM(v_shift);
+        R15 = ASHIFT R14 BY R13;                /* v */
+        R13 = DM(v_tapmask);
+        R14 = R14 AND R13;
+        DM(v_frac) = R14;
+        R8 = DM(v_r);
+        R8 = R8 + R15;
+        DM(v_r) = R8;
+        /* 4. R = buffer[r]: entry r mod B, three words from ring + 3 (r mod B). */
+        R9 = RING_MASK;
+        R9 = R8 AND R9;
+        R10 = R9 + R9;
+        R9 = R10 + R9;
+        R10 = ring;
+        R9 = R9 + R10;
+        I4 = R9;
+        /* The sample ring must have room (the host drains it), else DP_E_SAMPLE_OVERFLOW. */
+        R10 = DM(v_smp_wr);
+        R11 = DM(DP(DP_SMP_RD));
+        R11 = R10 - R11;
+        R11 = FEXT R11 BY 0:16;
+        R12 = DP_SMP_RING_SLOTS;
+        COMP(R11, R12);
+        IF GE JUMP sample_overflow;
+        R11 = DP_SMP_RING_SLOTS - 1;
+        R11 = R10 AND R11;
+        R11 = LSHIFT R11 BY 3;                  /* 8 words per slot */
+        R12 = DP(DP_SMP_RING_BASE);
+        R11 = R11 + R12;
+        I6 = R11;
+        R9 = DM(I4, M5);                        /* X */
+        R11 = LSHIFT R9 BY -16, DM(I6, M5) = R9;   /* low half (the DPRAM keeps 16 bits) */
+        R9 = DM(I4, M5);                        /* Y */
+        DM(I6, M5) = R11;                       /* X high half */
+        R11 = LSHIFT R9 BY -16, DM(I6, M5) = R9;
+        R9 = DM(I4, M5);                        /* Z */
+        DM(I6, M5) = R11;
+        R11 = LSHIFT R9 BY -16, DM(I6, M5) = R9;
+        DM(I6, M5) = R11;
+        DM(I6, M5) = R15;                       /* v */
+        R11 = DM(v_ticks);
+        R11 = R11 + 1;
+        DM(v_ticks) = R11;
+        DM(I6, M5) = R11;                       /* t, low 16 bits */
+        R10 = R10 + 1;                          /* the slot is complete: post it */
+        DM(v_smp_wr) = R10;
+        DM(DP(DP_SMP_WR)) = R10;
+        DM(DP(DP_TICKS_LO)) = R11;
+        R11 = LSHIFT R11 BY -16;
+        DM(DP(DP_TICKS_HI)) = R11;
+        /* 5. Motion ends after the tick in which r reaches L (E set). */
+        R9 = DM(v_end);
+        R9 = PASS R9;
+        IF EQ JUMP tick_note;
+        R9 = DM(v_total);
+        COMP(R8, R9);
+        IF NE JUMP tick_note;
+        R9 = DP_ST_DONE; DM(v_state) = R9; DM(DP(DP_STATUS)) = R9;
+        R9 = DP_NOTE_DONE; DM(DP(DP_MBOX_TO_HOST)) = R9;
+        RTI;
+tick_note:
+        R9 = DP_NOTE_SAMPLES;
+        DM(DP(DP_MBOX_TO_HOST)) = R9;
+        RTI;
+sample_overflow:
+        R8 = DP_E_SAMPLE_OVERFLOW;
+        DM(v_error) = R8;
+        DM(DP(DP_ERROR)) = R8;
+        DM(DP(DP_ERROR_ARG)) = R10;
+        R8 = DP_ST_ERROR; DM(v_state) = R8; DM(DP(DP_STATUS)) = R8;
+        R8 = DP_NOTE_ERROR; DM(DP(DP_MBOX_TO_HOST)) = R8;
+        RTI;
+
+/* ==== Mailbox ISR (IRQ1, INT_R, level-sensitive): reading 0xFFF clears INT_R ============== */
+mailbox_isr:
+        R8 = DM(DP(DP_MBOX_TO_DSP));
+        DM(v_cmd) = R8;
+        RTI;
+
+.ENDSEG;
