@@ -1,0 +1,5 @@
+file(GLOB sharc_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(sharc_tests ${sharc_tests})
+target_link_libraries(sharc_tests PRIVATE bdda_sharc bdda_warnings GTest::gtest_main)
+target_compile_definitions(sharc_tests PRIVATE BDDA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(sharc_tests PROPERTIES LABELS sharc)
