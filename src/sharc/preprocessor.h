@@ -1,0 +1,29 @@
+// A small C-style preprocessor for assembler sources: #include "f"/<f> (with -I), #define
+// (object-like and function-like), #undef, #ifdef/#ifndef/#if/#elif/#else/#endif, #error.
+// It also removes comments (/* */, and ! or // to the end of a line) and keeps every output
+// line tied to its file and line so that errors point into the original source.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace bdda::sharc::detail {
+
+struct SourceLine {
+  std::shared_ptr<const std::string> file;
+  int line = 0;
+  std::string text;  // comments removed, macros expanded
+};
+
+struct PreprocessOptions {
+  std::vector<std::string> include_dirs;
+  std::vector<std::pair<std::string, std::string>> defines;
+};
+
+std::vector<SourceLine> preprocess(const std::string& source, const std::string& filename,
+                                   const PreprocessOptions& options);
+
+}  // namespace bdda::sharc::detail
