@@ -41,7 +41,7 @@ class Assembler {
   Assembler(const AssembleOptions& o) : memory_(o.memory ? *o.memory : default_memory_map()) {}
 
   AssemblyOutput run(const std::vector<SourceLine>& lines) {
-    for (const auto& l : lines) line_text_[{l.file ? *l.file : std::string(), l.line}] = l.text;
+    for (const auto& l : lines) line_text_[{l.file ? *l.file : std::string(), l.line}] = l.original;
     tokens_ = tokenize(lines);
     const MemoryMap initial = memory_;
     pass(false);

@@ -108,15 +108,15 @@ class Preprocessor {
         } else {
           fail("unknown preprocessor directive #" + dir);
         }
-        out_.push_back({name, line_no, std::string()});
+        out_.push_back({name, line_no, std::string(), raw});
         continue;
       }
       if (!active()) {
-        out_.push_back({name, line_no, std::string()});
+        out_.push_back({name, line_no, std::string(), raw});
         continue;
       }
       std::string body = strip_line_comment(raw, true);
-      out_.push_back({name, line_no, expand(body, {}, 0, file, line_no)});
+      out_.push_back({name, line_no, expand(body, {}, 0, file, line_no), raw});
     }
     if (!conds.empty())
       throw InputError(file, conds.back().line, 1, "#if/#ifdef without matching #endif");

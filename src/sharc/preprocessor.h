@@ -15,7 +15,8 @@ namespace bdda::sharc::detail {
 struct SourceLine {
   std::shared_ptr<const std::string> file;
   int line = 0;
-  std::string text;  // comments removed, macros expanded
+  std::string text;      // comments removed, macros expanded
+  std::string original;  // the line as written (for listings)
 };
 
 struct PreprocessOptions {

@@ -107,6 +107,11 @@ class Statement {
     ++i;
   }
   Value eval(Range r) const { return evaluate(t_, r.b, r.e, ctx_); }
+  std::string text(size_t b, size_t e) const {
+    std::string s;
+    for (size_t k = b; k < e; ++k) s += (k > b ? " " : "") + t_[k].text;
+    return s;
+  }
   // Offset of a PC-relative operand: an address (label) becomes label - PC, a number is the
   // offset itself (so `(PC, 3)` and `(PC, loop_end)` both work as in ADI sources).
   std::int64_t pc_offset(const Value& v) const { return v.reloc ? v.v - ctx_.pc : v.v; }
@@ -394,6 +399,12 @@ class Statement {
       mv.src = src;
       return mv;
     }
+    for (size_t k = eq + 1; k < r.e; ++k)
+      if (t_[k].kind == Tok::Ident && reserved_name(t_[k].text))
+        fail(eq + 1,
+             "no operation matches '" + text(eq + 1, r.e) +
+                 "': expected a compute operation (check operand registers and a multiplier "
+                 "modifier such as (SSI)), a register, DM(...)/PM(...) or a value");
     mv.kind = Move::RegImm;
     mv.imm = eval({eq + 1, r.e});
     mv.imm_loc = t_[eq + 1].loc;
