@@ -1,0 +1,242 @@
+// ADSP-21062 instruction-set simulator core: cycle-accurate, standalone (no SystemC).
+//
+// API for the SystemC wrapper and the standalone runner
+// ------------------------------------------------------
+//   ExternalPort& port = ...;        // memory.h: the board implements access() -> cycles
+//   Core core(port);                 // constructed in the reset state
+//   core.write_pm48(addr, word);     // load code (48-bit words) / data (write_dm32)
+//   core.reset();                    // RSTI: registers to reset values, PC = 0x20004
+//   uint64_t n = core.run(max);      // run at most `max` cycles; returns the cycles that passed
+//                                    // (may exceed `max` by the penalty cycles of the last
+//                                    // instruction). Returns early when the core is in IDLE and
+//                                    // nothing internal (timer, pending latch) can wake it.
+//   core.raise_irq(0..2);            // edge on IRQ0..2 (latched after the pin synchroniser)
+//   core.set_irq_level(pin, level);  // level-sensitive pins (MODE2.IRQxE = 0)
+//   core.set_flag_input(n, level);   // FLAG0..3 inputs
+//   core.cycle();                    // cycles since construction
+//   core.idle();                     // true while the core sits in IDLE
+//   core.state();                    // the architectural state (state.h), readable and writable
+//   core.set_commit_hook(&hook);     // per-instruction commit log; nullptr (default) = off, and
+//                                    // then it costs nothing
+//
+// External accesses are synchronous: during ExternalPort::access() the access's start cycle is
+// in ExternalAccess::cycle (== core.cycle() + cycles already spent in the instruction), so a
+// wrapper can annotate time. The returned cycle count is combined with the WAIT register.
+//
+// Errors: an illegal or unsupported instruction word, a jump outside memory, or LCNTR = 0 at a
+// DO throws sharc::iss::Error naming the PC and the word; the core stays stopped (halted()).
+//
+// Timing: every timing rule is in timing.h and is applied in one place each (see core.cpp,
+// functions named after the rule).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "adsp21062/core/memory.h"
+#include "adsp21062/core/state.h"
+#include "bdda/sharc/isa.h"
+
+namespace bdda::sharc::iss {
+
+class Error : public std::runtime_error {
+ public:
+  Error(uint32_t pc, uint64_t word, const std::string& what);
+  uint32_t pc() const { return pc_; }
+  uint64_t word() const { return word_; }
+
+ private:
+  uint32_t pc_;
+  uint64_t word_;
+};
+
+// One register write of a committed instruction; `code` is the ureg code (sharc.md §4) or one
+// of the pseudo codes below for state that has no ureg code.
+struct RegWrite {
+  uint16_t code;
+  uint64_t value;
+};
+namespace pseudo {
+constexpr uint16_t MR0F = 0x100, MR1F = 0x101, MR2F = 0x102, MR0B = 0x104, MR1B = 0x105,
+                   MR2B = 0x106;
+}  // namespace pseudo
+struct MemWrite {
+  uint32_t address;
+  uint64_t value;
+  bool pm48;
+};
+
+// The commit record of one executed instruction (or interrupt entry).
+struct Commit {
+  uint64_t cycle;   // cycle at which the instruction started executing
+  uint32_t cycles;  // cycles it took (incl. penalties)
+  uint32_t pc;
+  uint64_t word;
+  int interrupt;  // -1, or the IRPTL bit number when this record is an interrupt entry
+  std::vector<RegWrite> regs;
+  std::vector<MemWrite> mem;
+};
+
+class CommitHook {
+ public:
+  virtual ~CommitHook() = default;
+  virtual void commit(const Commit& c) = 0;
+};
+
+class Core {
+ public:
+  explicit Core(ExternalPort& port);
+
+  void reset();
+  uint64_t run(uint64_t max_cycles);
+
+  void raise_irq(int pin);
+  void set_irq_level(int pin, bool asserted);
+  void set_flag_input(int flag, bool level);
+
+  uint64_t cycle() const { return cycle_; }
+  bool idle() const { return idle_; }
+  bool halted() const { return halted_; }
+  uint64_t instructions() const { return instret_; }
+  State& state() { return s_; }
+  const State& state() const { return s_; }
+  void set_commit_hook(CommitHook* hook) { hook_ = hook; }
+
+  // Memory as the core sees it (internal, IOP, external through the port; no timing).
+  void write_pm48(uint32_t address, uint64_t word);
+  uint64_t read_pm48(uint32_t address);
+  void write_dm32(uint32_t address, uint32_t value);
+  uint32_t read_dm32(uint32_t address);
+
+  // Universal registers by ureg code (sharc.md §4), 32-bit views (R registers: bits 39..8).
+  uint32_t read_ureg32(uint8_t code);
+  void write_ureg32(uint8_t code, uint32_t value);
+  uint32_t tcount();
+
+ private:
+  // Decode cache (Spike-style): one slot per internal 48-bit instruction address.
+  struct Slot {
+    bool filled = false;
+    bool ok = false;
+    uint64_t word = 0;
+    Decoded d;
+  };
+  static constexpr uint32_t kSlots = 2 * addr::BLOCK_INSTRUCTIONS;
+  const Decoded& decoded(uint32_t pc, uint64_t& word);
+  void invalidate_overlapping(int block, uint32_t index32);
+
+  // Execution of one instruction; see core.cpp.
+  void step();
+  void execute_form(const Decoded& d);
+  void jump_modifiers(const Decoded& d);
+  bool condition(unsigned code) const;
+  [[noreturn]] void fail(const std::string& why, uint64_t word);
+
+  // Data moves.
+  uint64_t read_ureg(uint8_t code);
+  void write_ureg(uint8_t code, uint64_t v);
+  uint64_t mem_read(uint32_t address, bool pm, bool wide48, uint8_t ureg_code);
+  void mem_write(uint32_t address, bool pm, uint64_t v, uint8_t ureg_code);
+  uint32_t dag_address(int dag_reg, int32_t modify, bool pre, bool update);
+  uint32_t post_modify(int ireg, int32_t modify);
+  int32_t m_value(int mreg) const;
+  void note_dag_use(int ireg, int mreg);
+  void note_dag_load(uint8_t code);
+
+  // Sequencer.
+  void branch(uint32_t target, bool delayed, bool is_call, uint32_t pc);
+  void do_return(bool rti, bool delayed);
+  void start_loop(uint32_t end, unsigned term, uint32_t count, bool counter);
+  void loop_end_checks(uint32_t pc);
+  void refresh_loop_cache();
+  void pop_loop();
+  void push_pc(uint32_t v);
+  uint32_t pop_pc();
+  void push_status();
+  void pop_status();
+  void update_stack_flags();
+  void stack_ops(unsigned bits);
+
+  // System registers with side effects.
+  void write_mode1(uint32_t v);
+  void apply_banks(uint32_t new_mode1);
+  void write_mode2(uint32_t v);
+  void write_tcount(uint32_t v);
+  void write_sysreg_by_sreg(unsigned sreg, uint32_t v);
+  uint32_t read_sysreg_by_sreg(unsigned sreg);
+
+  // Interrupts and events (timer, pin latches).
+  void process_events();
+  void latch(int bit);
+  int acceptable_interrupt() const;
+  void take_interrupt(int bit);
+  void recompute_next_event();
+  uint32_t fetch_address_during(uint32_t pc) const;
+
+  // Timing rules (timing.h), one function each.
+  void charge_branch_abort();
+  void charge_dag_stall();
+  void charge_memory_conflicts(uint32_t pc);
+  void charge_external(uint32_t address, Bus bus, ExternalAccess& a);
+  bool cache_lookup_fill(uint32_t fetch_address);
+
+  // Trace support.
+  void emit_commit(const State& before, uint32_t pc, uint64_t word, uint64_t start, int irq);
+
+  ExternalPort& port_;
+  State s_;
+  InternalMemory mem_;
+  std::vector<Slot> slots_;
+
+  uint64_t cycle_ = 0;
+  uint64_t instret_ = 0;
+  bool idle_ = false;
+  bool halted_ = false;
+
+  // Per-instruction scratch.
+  uint32_t next_pc_ = 0;
+  uint32_t extra_ = 0;
+  int dm_block_ = -1, pm_block_ = -1;  // internal block used by this instruction's data
+  bool dm_access_ = false, pm_access_ = false;
+  uint64_t dag_loaded_ = 0, dag_loaded_prev_ = 0;  // bit per I/M/L/B register (ureg 0x10-0x4F)
+  bool dag_stalled_ = false;
+
+  // Delayed branch.
+  int delay_count_ = 0;
+  uint32_t delay_target_ = 0;
+
+  // Loops: test and end addresses of the top loop (0xFFFFFFFF if none).
+  uint32_t loop_test_pc_ = 0xFFFFFFFFu, loop_end_pc_ = 0xFFFFFFFFu;
+  bool loop_cond_ = false;
+
+  // System-register effect latency.
+  int irq_hold_ = 0;
+  int bank_delay_ = 0;
+  uint32_t banks_mode1_ = 0;  // MODE1 whose bank selects are in effect
+  uint32_t pending_banks_ = 0;
+
+  // Timer: cycle at whose end TCOUNT reaches zero (valid while timer_on_), and the previous one.
+  bool timer_on_ = false;
+  uint64_t timer_zero_ = 0;
+  uint64_t timer_prev_zero_ = UINT64_MAX;
+
+  // Pins.
+  std::array<uint64_t, 3> pin_latch_at_{};  // cycle at which a raised edge latches (0 = none)
+  std::array<bool, 3> pin_level_{};
+  uint64_t next_event_ = UINT64_MAX;
+
+  // Instruction cache: tags per set and way, LRU way per set.
+  std::array<std::array<uint32_t, 2>, 16> cache_tag_{};
+  std::array<std::array<bool, 2>, 16> cache_valid_{};
+  std::array<uint8_t, 16> cache_lru_{};
+
+  uint64_t current_word_ = 0;
+  Decoded external_decoded_;
+  CommitHook* hook_ = nullptr;
+  std::vector<MemWrite> mem_log_;
+};
+
+}  // namespace bdda::sharc::iss
