@@ -1,0 +1,5 @@
+file(GLOB iss_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(iss_tests ${iss_tests})
+target_include_directories(iss_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(iss_tests PRIVATE bdda_sharc_iss bdda_warnings GTest::gtest_main)
+gtest_discover_tests(iss_tests PROPERTIES LABELS iss)
