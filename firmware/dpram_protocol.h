@@ -1,7 +1,7 @@
 /* The DPRAM protocol between the host PC and the DSP firmware (docs/dpram-protocol.md).
  *
  * This ONE header is read by the C++ host model (sc_models/host/) and by the SHARC firmware
- * (through our assembler's preprocessor), so the two sides cannot drift. The part outside
+ * (through the preprocessor of our assembler), so the two sides cannot drift. The part outside
  * __cplusplus is plain "#define NAME literal" lines only: no expressions, no function-like
  * macros, so any C-like preprocessor and the SHARC assembler accept it.
  *
@@ -67,8 +67,8 @@
 #define DP_SMP_SEQ 7 /* tick number t of this sample, low 16 bits (1 for the first sample) */
 
 /* ---- Mailboxes (IDT7024 top words) ------------------------------------------------------- */
-#define DP_MBOX_TO_HOST 0xFFE /* [DSP] writing it asserts INT_L; the host's read clears it */
-#define DP_MBOX_TO_DSP 0xFFF  /* [HOST] writing it asserts INT_R; the DSP's read clears it */
+#define DP_MBOX_TO_HOST 0xFFE /* [DSP] writing it asserts INT_L; a read by the host clears it */
+#define DP_MBOX_TO_DSP 0xFFF  /* [HOST] writing it asserts INT_R; a read by the DSP clears it */
 
 /* Host to DSP commands (value written to DP_MBOX_TO_DSP). */
 #define DP_CMD_START 0x0001 /* cycle start: parameters and first blocks are in place */
@@ -90,7 +90,7 @@
 /* ---- DSP state (DP_STATUS) ----------------------------------------------------------------- */
 #define DP_ST_BOOT 0    /* not yet initialised (DPRAM content undefined) */
 #define DP_ST_READY 1   /* waiting for DP_CMD_START */
-#define DP_ST_FILLING 2 /* started; waiting for B/2 buffered entries or the last block (§5) */
+#define DP_ST_FILLING 2 /* started; waiting for B/2 buffered entries or the last block (sec. 5) */
 #define DP_ST_MOVING 3  /* one sample per tick */
 #define DP_ST_DONE 4    /* motion ended, every sample posted */
 #define DP_ST_ERROR 5   /* stopped on a fatal error (DP_ERROR) */
@@ -98,18 +98,17 @@
 /* ---- Error codes (DP_ERROR) ---------------------------------------------------------------- */
 #define DP_E_NONE 0
 #define DP_E_BLOCK_OVERSIZE 1 /* a block moves an axis by more than DP_BLOCK_DELTA_MAX */
-#define DP_E_BLOCK_STREAM                                                                     \
-  2                            /* malformed stream: DP_BLK_WR - DP_BLK_RD > slots, or a block \
-                                  beyond DP_PAR_NBLOCKS */
+/* DP_E_BLOCK_STREAM: DP_BLK_WR - DP_BLK_RD above the slot count, or blocks past NBLOCKS */
+#define DP_E_BLOCK_STREAM 2
 #define DP_E_SAMPLE_OVERFLOW 3 /* sample ring full: the host stopped draining */
-#define DP_E_UNDERRUN 4        /* ring buffer ran dry while blocks remain (NOT fatal, §4) */
-#define DP_E_FEED_BUDGET 5     /* F above DP_FEED_MAX (the DSP's per-tick step budget) */
+#define DP_E_UNDERRUN 4        /* ring buffer ran dry while blocks remain (NOT fatal, sec. 4) */
+#define DP_E_FEED_BUDGET 5     /* F above DP_FEED_MAX (per-tick step budget of the DSP) */
 #define DP_E_PARAM 6           /* F = 0, taps above DP_TAPS_LOG2_MAX */
 #define DP_E_COMMAND 7         /* unknown command, or one that does not fit the state */
 #define DP_E_ABORTED 8         /* DP_CMD_ABORT received */
 
 /* ---- Limits -------------------------------------------------------------------------------- */
-#define DP_BLOCK_DELTA_MAX 32767 /* contract §2: per block and axis |delta| <= 32767 BLU */
+#define DP_BLOCK_DELTA_MAX 32767 /* contract sec. 2: per block and axis |delta| <= 32767 BLU */
 #define DP_FEED_MAX 2048         /* BLU per tick */
 #define DP_TAPS_LOG2_MAX 10      /* N <= 1024 */
 
@@ -175,7 +174,7 @@ static_assert(DP_SMP_RING_BASE + DP_SMP_RING_SLOTS * DP_SMP_WORDS <= DP_MBOX_TO_
               "sample ring overlaps the mailboxes");
 static_assert(DP_MBOX_TO_DSP == kWords - 1 && DP_MBOX_TO_HOST == kWords - 2);
 static_assert(DP_SEM_PARAMS < DP_SEM_COUNT);
-static_assert(DP_FEED_MAX <= 0xFFFF, "v must fit the sample's 16-bit word");
+static_assert(DP_FEED_MAX <= 0xFFFF, "v must fit in the 16-bit word of a sample");
 
 }  // namespace bdda::dpram
 #endif /* __cplusplus */

@@ -12,3 +12,6 @@ endfunction()
 
 set(BDDA_SC_TEST_LIBS bdda_sc_idt7024)
 bdda_sc_test(sc_idt7024_tests idt7024_test.cpp)
+
+set(BDDA_SC_TEST_LIBS bdda_sc_timer)
+bdda_sc_test(sc_timer_tests timer_test.cpp)
