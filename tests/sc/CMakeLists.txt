@@ -15,3 +15,6 @@ bdda_sc_test(sc_idt7024_tests idt7024_test.cpp)
 
 set(BDDA_SC_TEST_LIBS bdda_sc_timer)
 bdda_sc_test(sc_timer_tests timer_test.cpp)
+
+set(BDDA_SC_TEST_LIBS bdda_sc_host bdda_sc_timer)
+bdda_sc_test(sc_host_tests host_test.cpp)
