@@ -87,6 +87,12 @@
 #define DP_SEM_COUNT 8
 #define DP_SEM_WINDOW 0x1000 /* word 0x1000 + n of the port window is semaphore n (SEM decode) */
 
+/* ---- Where the DSP sees the DPRAM (board address decoder) --------------------------------- */
+/* DSP external word address DP_DSP_BASE + w is DPRAM word w (w < 0x1000); DP_DSP_BASE + 0x1000
+ * + n is semaphore n. Each 16-bit word is the low 16 bits of a 32-bit DSP data word: reads give
+ * the upper 16 bits as 0, writes ignore them. */
+#define DP_DSP_BASE 0x400000
+
 /* ---- DSP state (DP_STATUS) ----------------------------------------------------------------- */
 #define DP_ST_BOOT 0    /* not yet initialised (DPRAM content undefined) */
 #define DP_ST_READY 1   /* waiting for DP_CMD_START */
