@@ -93,6 +93,13 @@
  * the upper 16 bits as 0, writes ignore them. */
 #define DP_DSP_BASE 0x400000
 
+/* ---- Interrupt wiring on the board ------------------------------------------------------- */
+/* INT_R (a command in DP_MBOX_TO_DSP) drives this SHARC IRQ pin; use level mode (MODE2 IRQxE = 0):
+ * INT_R stays asserted until the DSP reads DP_MBOX_TO_DSP. The 2 ms timer drives the other one,
+ * in edge mode (a short pulse). IRQ2 has the higher priority of the two (board.md sec. B.4). */
+#define DP_DSP_IRQ_MAILBOX 1
+#define DP_DSP_IRQ_TIMER 2
+
 /* ---- DSP state (DP_STATUS) ----------------------------------------------------------------- */
 #define DP_ST_BOOT 0    /* not yet initialised (DPRAM content undefined) */
 #define DP_ST_READY 1   /* waiting for DP_CMD_START */

@@ -18,3 +18,6 @@ bdda_sc_test(sc_timer_tests timer_test.cpp)
 
 set(BDDA_SC_TEST_LIBS bdda_sc_host bdda_sc_timer)
 bdda_sc_test(sc_host_tests host_test.cpp)
+
+set(BDDA_SC_TEST_LIBS bdda_sc_board)
+bdda_sc_test(sc_trace_tests trace_test.cpp)

@@ -1,0 +1,30 @@
+// What the board top is built from (issue #5: clock, timer period, DPRAM speed, ring sizes,
+// firmware image). The top itself (with the ADSP-21062 model) comes with the ISS; this struct
+// and its defaults are the board's facts (../shared/reference/board.md) in one place.
+#pragma once
+
+#include <string>
+
+#include <systemc>
+
+#include "dpram_protocol.h"
+#include "host/host.h"
+
+namespace bdda::sc {
+
+struct BoardConfig {
+  sc_core::sc_time dsp_clock{25, sc_core::SC_NS};     // CLKIN 40 MHz (board.md §B.1)
+  sc_core::sc_time timer_period{2, sc_core::SC_MS};   // the paper's sampling period
+  sc_core::sc_time timer_pulse{100, sc_core::SC_NS};  // 4 DSP cycles
+  sc_core::sc_time dpram_access{25, sc_core::SC_NS};  // IDT7024S25 / L25
+  unsigned timer_irq = DP_DSP_IRQ_TIMER;              // SHARC IRQ pin of the timer (edge)
+  unsigned mailbox_irq = DP_DSP_IRQ_MAILBOX;          // SHARC IRQ pin of INT_R (level)
+  unsigned ring_buffer_entries = 8192;                // B, the DSP's DDA buffer (contract §5)
+  unsigned block_slots = DP_BLK_RING_SLOTS;           // DPRAM rings, published by the DSP
+  unsigned sample_slots = DP_SMP_RING_SLOTS;
+  std::string firmware_image;  // assembled SHARC program
+  HostConfig host;
+  std::string vcd_file;  // empty: no trace
+};
+
+}  // namespace bdda::sc
