@@ -278,6 +278,7 @@ void Host::run() {
       sc_time last_progress = report_.start_time;
       uint16_t last_status = 0xFFFF;
       size_t next_feed = 0;
+      bool abort_sent = false;
       while (!finished()) {
         if (!(config_.use_interrupt && int_l.read())) {
           if (config_.use_interrupt) {
@@ -297,6 +298,10 @@ void Host::run() {
           stop(HostStop::done, "end of motion");
         } else if (status == DP_ST_ERROR) {
           stop(HostStop::dsp_error, "the DSP stopped on an error");
+        } else if (!abort_sent && program_.abort_at > SC_ZERO_TIME &&
+                   program_.abort_at <= sc_core::sc_time_stamp()) {
+          write(DP_MBOX_TO_DSP, DP_CMD_ABORT);
+          abort_sent = true;
         } else if (next_feed < program_.feed_changes.size() &&
                    program_.feed_changes[next_feed].at <= sc_core::sc_time_stamp()) {
           if (!send_feed_change(program_.feed_changes[next_feed++].feed)) break;

@@ -42,6 +42,7 @@ struct MotionProgram {
   uint16_t feed = 400;                   // F, BLU per tick (12 m/min at 2 ms)
   uint16_t taps_log2 = 4;                // N = 2^n = 16 filter taps
   std::vector<FeedChange> feed_changes;  // in time order
+  sc_core::sc_time abort_at = sc_core::SC_ZERO_TIME;  // send DP_CMD_ABORT then (zero: never)
 };
 
 // One output sample: tick t (1 = first tick of motion), position command R, arc speed v.

@@ -21,3 +21,10 @@ bdda_sc_test(sc_host_tests host_test.cpp)
 
 set(BDDA_SC_TEST_LIBS bdda_sc_board)
 bdda_sc_test(sc_trace_tests trace_test.cpp)
+
+# The protocol header and its document, without SystemC.
+add_executable(sc_protocol_tests protocol_test.cpp)
+target_include_directories(sc_protocol_tests PRIVATE ${PROJECT_SOURCE_DIR}/firmware)
+target_compile_definitions(sc_protocol_tests PRIVATE BDDA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(sc_protocol_tests PRIVATE GTest::gtest_main bdda_warnings)
+gtest_discover_tests(sc_protocol_tests PROPERTIES LABELS sc)

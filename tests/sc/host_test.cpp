@@ -135,6 +135,17 @@ TEST(Host, SendsAFeedOverrideDuringMotion) {
   for (size_t i = 0; i < 20; ++i) EXPECT_EQ(b.dsp.feeds[i], i < 5 ? 400 : 250) << i;
 }
 
+TEST(Host, AbortStopsTheMotionWithDpEAborted) {
+  MotionProgram program = line_program(50);
+  program.abort_at = sc_time(20, SC_MS);
+  HostBench b("b", HostConfig{}, program, FakeDspConfig{});
+  sc_start(sc_time(1, SC_SEC));
+  EXPECT_EQ(b.host.report().stop, HostStop::dsp_error);
+  EXPECT_EQ(b.host.report().dsp_error, DP_E_ABORTED);
+  // Sent on the wake-up after tick 10 (20 ms); the fake sees it at tick 11 and posts nothing.
+  EXPECT_EQ(b.host.trace(), expected_trace(program, 10, 400));
+}
+
 TEST(Host, ASampleRingOverflowStopsAHostThatDrainsTooSlowly) {
   HostConfig hc;
   hc.use_interrupt = false;

@@ -44,6 +44,28 @@ TEST(Idt7024Ram, AccessCostsTheSpeedGrade) {
   sc_start();
 }
 
+// A 40 MHz SHARC access with w wait states holds the bus (1 + w) cycles of 25 ns; the chip
+// charges exactly that, and a BUSY stall adds whole cycles on top (ACK sampled per cycle).
+TEST(Idt7024Ram, DspAccessCostsOnePlusWaitStatesCycles) {
+  Idt7024Bench b("b", ns(35));
+  b.script = [](Idt7024Bench& b) {
+    for (unsigned w = 0; w <= 7; ++w) {
+      const double start = 1000.0 * w;
+      const AccessResult r = b.read(R, 100 + w, at(start, 25.0 * (1 + w), 25));
+      EXPECT_EQ(r.delay, ns(start + 25.0 * (1 + w))) << w << " wait states";
+      EXPECT_EQ(r.busy_wait, SC_ZERO_TIME);
+    }
+    // The host holds word 200 from 10,000 to 10,130 ns; the DSP (2 wait states) starts at
+    // 10,040 ns: BUSY for 90 ns = 4 cycles (100 ns), then its 3 cycles.
+    b.write(L, 200, 1, at(10000, 130));
+    const AccessResult r = b.read(R, 200, at(10040, 75, 25));
+    EXPECT_EQ(r.busy_wait, ns(100));
+    EXPECT_EQ(r.delay, ns(10040 + 100 + 75));
+  };
+  sc_start();
+  EXPECT_EQ(b.dpram.stats(R).short_holds, 1u);  // only 0 wait states: 25 ns < tAA = 35 ns
+}
+
 TEST(Idt7024Ram, ShortHoldIsCounted) {
   Idt7024Bench b("b", ns(25));
   b.script = [](Idt7024Bench& b) {
