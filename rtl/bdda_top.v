@@ -1,0 +1,222 @@
+// bdda_top: the whole path of the buffered-DDA contract (../shared/spec/contract.md §2-§5) in
+// hardware, so that an FPGA can replace the DSP: block input with the limit check, the integer
+// length, the DDA at one step per clock into a ring buffer in block RAM, and per tick the feed
+// filter, the selection and the output sample. One program per reset.
+//
+// Block stream (valid/ready): the first beat is the start position P0, then one beat per block
+// end point (int32 BLU), blk_last on the last one. Sample stream (valid/ready): out_t counts
+// ticks from 1; a sample waits in the output register until taken.
+// Configuration (hold stable from reset to the end): cfg_feed = F in BLU per tick (1..32767),
+// cfg_taps_log2 = n for N = 2^n filter taps (0..MAX_TAPS_LOG2). cycle_start: the host's
+// cycle-start command; motion begins at the first tick after it with B/2 entries buffered or E.
+// Ticks: an internal timer of CLOCKS_PER_TICK clocks, or tick_in pulses from an external timer
+// when CLOCKS_PER_TICK = 0 (tie tick_in low otherwise).
+//
+// status: [0] moving, [1] done, [2] E (last block processed), [3] underrun seen, [4] block
+// rejected, [5] tick overrun seen, [6] output stream overflow seen, [7] bad configuration.
+`default_nettype none
+
+module bdda_top #(
+    parameter RING_LOG2       = 13,     // ring buffer B = 2^RING_LOG2 entries
+    parameter MAX_TAPS_LOG2   = 8,      // filter taps up to 2^MAX_TAPS_LOG2
+    parameter CLOCKS_PER_TICK = 100000  // sampling period in clocks (2 ms at 50 MHz); 0: tick_in
+) (
+    input  wire        clk,
+    input  wire        rst,
+    input  wire [15:0] cfg_feed,
+    input  wire [ 3:0] cfg_taps_log2,
+    input  wire        cycle_start,
+    input  wire        tick_in,
+    input  wire        blk_valid,
+    output wire        blk_ready,
+    input  wire [31:0] blk_x,
+    input  wire [31:0] blk_y,
+    input  wire [31:0] blk_z,
+    input  wire        blk_last,
+    output wire        out_valid,
+    input  wire        out_ready,
+    output wire [31:0] out_t,
+    output wire [31:0] out_x,
+    output wire [31:0] out_y,
+    output wire [31:0] out_z,
+    output wire [15:0] out_v,
+    output wire [ 7:0] status,
+    output wire [31:0] entries_written,
+    output wire [31:0] underruns,
+    output wire [31:0] rejected_blocks,
+    output wire [31:0] tick_overruns,
+    output wire [31:0] stream_overflows
+);
+  // Sampling period: the timer interrupt of the DSP.
+  reg timer_tick;
+  generate
+    if (CLOCKS_PER_TICK > 0) begin : g_timer
+      localparam [31:0] LAST = CLOCKS_PER_TICK - 1;
+      reg [31:0] count;
+      always @(posedge clk) begin
+        if (rst) begin
+          count      <= 32'd0;
+          timer_tick <= 1'b0;
+        end else begin
+          timer_tick <= count == LAST;
+          count      <= count == LAST ? 32'd0 : count + 32'd1;
+        end
+      end
+    end else begin : g_no_timer
+      always @(posedge clk) timer_tick <= 1'b0;
+    end
+  endgenerate
+  wire tick = timer_tick | tick_in;
+
+  // MAIN: segment processor and DDA.
+  wire start_valid;
+  wire [31:0] start_x, start_y, start_z;
+  wire seg_valid, seg_ready, seg_neg_x, seg_neg_y, seg_neg_z, seg_last, rejected;
+  wire [15:0] seg_len;
+  wire [14:0] seg_mag_x, seg_mag_y, seg_mag_z;
+  bdda_segment segment (
+      .clk        (clk),
+      .rst        (rst),
+      .blk_valid  (blk_valid),
+      .blk_ready  (blk_ready),
+      .blk_x      (blk_x),
+      .blk_y      (blk_y),
+      .blk_z      (blk_z),
+      .blk_last   (blk_last),
+      .start_valid(start_valid),
+      .start_x    (start_x),
+      .start_y    (start_y),
+      .start_z    (start_z),
+      .seg_valid  (seg_valid),
+      .seg_ready  (seg_ready),
+      .seg_len    (seg_len),
+      .seg_mag_x  (seg_mag_x),
+      .seg_mag_y  (seg_mag_y),
+      .seg_mag_z  (seg_mag_z),
+      .seg_neg_x  (seg_neg_x),
+      .seg_neg_y  (seg_neg_y),
+      .seg_neg_z  (seg_neg_z),
+      .seg_last   (seg_last),
+      .rejected   (rejected)
+  );
+
+  wire can_write, step_valid, end_known;
+  wire [5:0] step_code;
+  bdda_dda dda (
+      .clk       (clk),
+      .rst       (rst),
+      .seg_valid (seg_valid),
+      .seg_ready (seg_ready),
+      .seg_len   (seg_len),
+      .seg_mag_x (seg_mag_x),
+      .seg_mag_y (seg_mag_y),
+      .seg_mag_z (seg_mag_z),
+      .seg_neg_x (seg_neg_x),
+      .seg_neg_y (seg_neg_y),
+      .seg_neg_z (seg_neg_z),
+      .seg_last  (seg_last),
+      .can_write (can_write),
+      .step_valid(step_valid),
+      .step_code (step_code),
+      .end_known (end_known)
+  );
+
+  // Ring buffer. Entry n (n >= 1) sits at n mod B. MAIN may write entry n only while
+  // n - r <= B - 1 (contract §5); r here is what the reader has consumed (<= the ISR's r).
+  localparam [RING_LOG2:0] FULL = (1 << RING_LOG2) - 1;
+  localparam [RING_LOG2-1:0] RING_ONE = 1;
+  reg [31:0] written;
+  reg [RING_LOG2-1:0] waddr;  // (written + 1) mod B
+  reg [RING_LOG2:0] occupancy;  // written - consumed
+  wire consume;
+  assign can_write = occupancy < FULL;
+
+  always @(posedge clk) begin
+    if (rst) begin
+      written   <= 32'd0;
+      waddr     <= RING_ONE;
+      occupancy <= {(RING_LOG2 + 1) {1'b0}};
+    end else begin
+      if (step_valid) begin
+        written <= written + 32'd1;
+        waddr   <= waddr + RING_ONE;
+      end
+      if (step_valid && !consume) occupancy <= occupancy + {{RING_LOG2{1'b0}}, 1'b1};
+      else if (!step_valid && consume) occupancy <= occupancy - {{RING_LOG2{1'b0}}, 1'b1};
+    end
+  end
+
+  wire ring_re;
+  wire [RING_LOG2-1:0] ring_raddr;
+  wire [5:0] ring_rdata;
+  bdda_sdp_ram #(
+      .ADDR_W(RING_LOG2),
+      .DATA_W(6)
+  ) ring (
+      .clk  (clk),
+      .we   (step_valid),
+      .waddr(waddr),
+      .wdata(step_code),
+      .re   (ring_re),
+      .raddr(ring_raddr),
+      .rdata(ring_rdata)
+  );
+
+  // ISR: feed filter, selection, samples.
+  wire moving, done, cfg_error;
+  bdda_isr #(
+      .RING_LOG2    (RING_LOG2),
+      .MAX_TAPS_LOG2(MAX_TAPS_LOG2)
+  ) isr (
+      .clk             (clk),
+      .rst             (rst),
+      .tick            (tick),
+      .cycle_start     (cycle_start),
+      .cfg_feed        (cfg_feed),
+      .cfg_taps_log2   (cfg_taps_log2),
+      .written         (written),
+      .end_known       (end_known),
+      .start_valid     (start_valid),
+      .start_x         (start_x),
+      .start_y         (start_y),
+      .start_z         (start_z),
+      .ring_re         (ring_re),
+      .ring_raddr      (ring_raddr),
+      .ring_rdata      (ring_rdata),
+      .consume         (consume),
+      .out_valid       (out_valid),
+      .out_ready       (out_ready),
+      .out_t           (out_t),
+      .out_x           (out_x),
+      .out_y           (out_y),
+      .out_z           (out_z),
+      .out_v           (out_v),
+      .moving          (moving),
+      .done            (done),
+      .cfg_error       (cfg_error),
+      .underruns       (underruns),
+      .tick_overruns   (tick_overruns),
+      .stream_overflows(stream_overflows)
+  );
+
+  reg [31:0] rejected_count;
+  always @(posedge clk) begin
+    if (rst) rejected_count <= 32'd0;
+    else if (rejected) rejected_count <= rejected_count + 32'd1;
+  end
+
+  assign rejected_blocks = rejected_count;
+  assign entries_written = written;
+  assign status = {
+    cfg_error,
+    stream_overflows != 32'd0,
+    tick_overruns != 32'd0,
+    rejected_count != 32'd0,
+    underruns != 32'd0,
+    end_known,
+    done,
+    moving
+  };
+endmodule
+
+`default_nettype wire
