@@ -120,7 +120,7 @@ module bdda_isr #(
   );
 
   wire [MAX_TAPS_LOG2-1:0] taps_mask = ~({MAX_TAPS_LOG2{1'b1}} << cfg_taps_log2);
-  assign cfg_error = cfg_feed == 16'd0 || cfg_feed[15] || cfg_taps_log2 > MAX_TAPS_LOG2;
+  assign cfg_error = cfg_feed == 16'd0 || cfg_feed[15] || {28'd0, cfg_taps_log2} > MAX_TAPS_LOG2;
   assign moving = state >= ST_READY && state <= ST_EMIT;
   assign done = state == ST_DONE;
   wire in_tick = state >= ST_AVAIL && state <= ST_EMIT;

@@ -1,0 +1,26 @@
+# The FPGA variant's harnesses: the Verilator C++ harness (library bdda_rtl, used by `bdda rtl`,
+# the tests and the benchmark) and the Icarus testbench (tests/rtl).
+find_package(verilator REQUIRED)
+
+# The verilated model, in its own library so that our warning flags never reach generated code.
+# One model for everything (board.md §D.2 pitfall 7): FST tracing compiled in, ticks from the
+# harness (CLOCKS_PER_TICK = 0, tick_in), ring of 2^13 entries, up to 256 taps.
+set(BDDA_RTL_VDIR ${CMAKE_CURRENT_BINARY_DIR}/verilated)
+add_library(bdda_rtl_model STATIC)
+verilate(bdda_rtl_model TRACE_FST
+  PREFIX Vbdda_top
+  TOP_MODULE bdda_top
+  DIRECTORY ${BDDA_RTL_VDIR}
+  SOURCES ${BDDA_RTL_SOURCES}
+  VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast --timescale 1ns/1ns
+                 -GCLOCKS_PER_TICK=0 -GRING_LOG2=13 -GMAX_TAPS_LOG2=8)
+set_target_properties(bdda_rtl_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_library(bdda_rtl STATIC ${CMAKE_CURRENT_SOURCE_DIR}/harness.cpp)
+target_include_directories(bdda_rtl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# Verilator's headers are not -Wextra clean: see them as system headers.
+target_include_directories(bdda_rtl SYSTEM PRIVATE ${BDDA_RTL_VDIR} ${VERILATOR_ROOT}/include)
+target_link_libraries(bdda_rtl PUBLIC bdda_golden PRIVATE bdda_rtl_model bdda_warnings fmt::fmt)
+bdda_cli_link(bdda_rtl)
+
+set(BDDA_ICARUS_TB ${CMAKE_CURRENT_SOURCE_DIR}/tb_bdda.v CACHE INTERNAL "Icarus testbench")

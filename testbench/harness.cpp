@@ -1,0 +1,174 @@
+// Verilator C++ harness of bdda_top: one clock per loop, inputs set before the rising edge,
+// handshakes decided on the values seen before the edge.
+#include "bdda/rtl/harness.h"
+
+#include <memory>
+#include <random>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "Vbdda_top.h"
+#include "bdda/error.h"
+#include "bdda/golden/feed_filter.h"
+#include "bdda/golden/methods.h"
+#include "verilated.h"
+#include "verilated_fst_c.h"
+
+namespace bdda::rtl {
+namespace {
+
+// Waves in ns of a 50 MHz clock.
+constexpr std::uint64_t kHalfPeriodNs = 10;
+
+class Bench {
+ public:
+  explicit Bench(const std::string& fst_path) : context_(new VerilatedContext) {
+    context_->traceEverOn(!fst_path.empty());
+    top_ = std::make_unique<Vbdda_top>(context_.get(), "bdda_top");
+    if (!fst_path.empty()) {
+      fst_ = std::make_unique<VerilatedFstC>();
+      top_->trace(fst_.get(), 99);
+      fst_->open(fst_path.c_str());
+      if (!fst_->isOpen()) throw InputError(fst_path, 0, 0, "cannot open the file for writing");
+    }
+  }
+  ~Bench() {
+    if (fst_) fst_->close();
+    top_->final();
+  }
+  Vbdda_top& top() { return *top_; }
+
+  // Settles the inputs with the clock low (the values the rising edge will see).
+  void settle() {
+    top_->clk = 0;
+    top_->eval();
+    dump(0);
+  }
+  void rise() {
+    top_->clk = 1;
+    top_->eval();
+    dump(kHalfPeriodNs);
+    ++cycles_;
+  }
+  std::uint64_t cycles() const { return cycles_; }
+
+ private:
+  void dump(std::uint64_t offset) {
+    if (fst_) fst_->dump(static_cast<std::uint64_t>(cycles_ * 2 * kHalfPeriodNs + offset));
+  }
+  std::unique_ptr<VerilatedContext> context_;
+  std::unique_ptr<Vbdda_top> top_;
+  std::unique_ptr<VerilatedFstC> fst_;
+  std::uint64_t cycles_ = 0;
+};
+
+std::int32_t as_int(std::uint32_t bits) {
+  return static_cast<std::int32_t>(bits);
+}
+std::uint32_t as_bits(std::int32_t value) {
+  return static_cast<std::uint32_t>(value);
+}
+
+}  // namespace
+
+std::uint32_t clocks_per_tick(const Options& o) {
+  if (o.clocks_per_tick != 0) return o.clocks_per_tick;
+  return 2 * static_cast<std::uint32_t>(o.feed) + 128;
+}
+
+Result run_blocks(const Point& start, const std::vector<Point>& blocks, const Options& o) {
+  if (o.feed < 1 || o.feed > kMaxFeed)
+    throw ValidationError(fmt::format("feed {} BLU/tick is outside 1..{}", o.feed, kMaxFeed));
+  const int taps_n = taps_log2(o.taps);
+  if (taps_n > kMaxTapsLog2)
+    throw ValidationError(fmt::format("the RTL takes at most {} taps", 1 << kMaxTapsLog2));
+  if (o.out_ready_percent < 1 || o.out_ready_percent > 100)
+    throw ValidationError("out_ready_percent must be 1..100");
+  const std::uint32_t period = clocks_per_tick(o);
+
+  Bench bench(o.fst_path);
+  Vbdda_top& top = bench.top();
+  top.cfg_feed = static_cast<std::uint16_t>(o.feed);
+  top.cfg_taps_log2 = static_cast<std::uint8_t>(taps_n);
+  top.cycle_start = 0;
+  top.tick_in = 0;
+  top.blk_valid = 0;
+  top.out_ready = 0;
+  top.rst = 1;
+  for (int i = 0; i < 2; ++i) {
+    bench.settle();
+    bench.rise();
+  }
+  top.rst = 0;
+  const std::uint64_t cycle0 = bench.cycles();
+
+  std::mt19937 random(o.seed);
+  std::uniform_int_distribution<int> percent(1, 100);
+  Result result;
+  result.clocks_per_tick = period;
+  std::size_t next = 0;  // beat 0 is P0, beat i is blocks[i - 1]
+  const std::size_t beats = blocks.size() + 1;
+  // Watchdog: something must move (a block taken, an entry written, a sample out) at least once
+  // every few ticks.
+  const std::uint64_t patience = 16ull * period + 100000;
+  std::uint64_t last_progress = 0;
+  std::uint32_t last_written = 0;
+  std::uint64_t phase = 0;  // clocks into the current sampling period
+
+  for (;;) {
+    const std::uint64_t now = bench.cycles() - cycle0;
+    top.cycle_start = now == 0;
+    top.tick_in = ++phase == period;
+    if (phase == period) phase = 0;
+    if (next < beats) {
+      const Point& p = next == 0 ? start : blocks[next - 1];
+      top.blk_valid = 1;
+      top.blk_x = as_bits(p[0]);
+      top.blk_y = as_bits(p[1]);
+      top.blk_z = as_bits(p[2]);
+      top.blk_last = next + 1 == beats;
+    } else {
+      top.blk_valid = 0;
+    }
+    top.out_ready = o.out_ready_percent == 100 || percent(random) <= o.out_ready_percent;
+    bench.settle();
+    const bool block_taken = top.blk_valid && top.blk_ready;
+    const bool sample_taken = top.out_valid && top.out_ready;
+    if (sample_taken) {
+      result.trace.samples.push_back({static_cast<std::int64_t>(top.out_t),
+                                      {as_int(top.out_x), as_int(top.out_y), as_int(top.out_z)},
+                                      static_cast<std::int32_t>(top.out_v)});
+    }
+    const bool done = (top.status & 2u) != 0 && !top.out_valid;
+    if (done) break;
+    bench.rise();
+    if (block_taken) ++next;
+    if (block_taken || sample_taken || top.entries_written != last_written) {
+      last_written = top.entries_written;
+      last_progress = now;
+    }
+    if (now - last_progress > patience)
+      throw std::runtime_error(fmt::format(
+          "rtl: no progress for {} clocks at clock {} (status 0x{:02x}, {} entries written, "
+          "{} blocks of {} sent, {} samples)",
+          patience, now, top.status, top.entries_written, next > 0 ? next - 1 : 0, blocks.size(),
+          result.trace.samples.size()));
+  }
+  result.clock_cycles = bench.cycles() - cycle0;
+  result.entries = top.entries_written;
+  result.underruns = top.underruns;
+  result.rejected_blocks = top.rejected_blocks;
+  result.tick_overruns = top.tick_overruns;
+  result.stream_overflows = top.stream_overflows;
+  result.status = top.status;
+  result.trace.underruns = result.underruns;
+  return result;
+}
+
+Result run_program(const Program& program, const Options& options) {
+  const BlockPlan plan = plan_blocks(program);
+  return run_blocks(plan.start, plan.blocks, options);
+}
+
+}  // namespace bdda::rtl
