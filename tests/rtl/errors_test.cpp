@@ -1,0 +1,124 @@
+// The RTL's error paths (contract §2, §5): rejected blocks, underruns, output-stream overflows;
+// each is counted and reported, and the samples before it stay valid.
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <vector>
+
+#include "bdda/error.h"
+#include "bdda/golden/methods.h"
+#include "bdda/golden/program.h"
+#include "bdda/golden/trace.h"
+#include "bdda/rtl/harness.h"
+
+namespace {
+
+using bdda::Point;
+
+constexpr std::uint32_t kUnderrunSeen = 1u << 3;
+constexpr std::uint32_t kBlockRejected = 1u << 4;
+constexpr std::uint32_t kStreamOverflowSeen = 1u << 6;
+constexpr std::uint32_t kDone = 1u << 1;
+
+bdda::Program program_of(const std::vector<Point>& points) {
+  bdda::Program program;
+  program.points = points;
+  return program;
+}
+
+bdda::Trace golden(const std::vector<Point>& points, std::int32_t feed, int taps) {
+  return bdda::run_buffered_dda(program_of(points), feed, taps);
+}
+
+TEST(RtlErrors, BlockOverTheLimitIsRejectedAndTheRestRuns) {
+  // 32767 on an axis is within the limit, 32768 is not (in either direction).
+  const std::vector<Point> blocks = {{32767, -32767, 5},  {65535, -32767, 5},
+                                     {32767, -65535, 5},  {32767 - 32768, -32767, 5},
+                                     {32767, 100, 32772}, {0, 0, 0}};
+  bdda::rtl::Options options;
+  options.feed = 300;
+  const auto rtl = bdda::rtl::run_blocks({0, 0, 0}, blocks, options);
+  EXPECT_EQ(rtl.rejected_blocks, 4);
+  EXPECT_NE(rtl.status & kBlockRejected, 0u);
+  EXPECT_NE(rtl.status & kDone, 0u);
+  // The accepted blocks alone, as a program: (0,0,0) -> (32767,-32767,5) -> (0,0,0).
+  const auto expected = golden({{0, 0, 0}, {32767, -32767, 5}, {0, 0, 0}}, 300, 16);
+  EXPECT_EQ(bdda::first_divergence(expected, rtl.trace), "");
+}
+
+TEST(RtlErrors, DeltaThatWrapsIn32BitsIsRejected) {
+  // -2147483000 - 2147483000 = -4294966000, which is +1296 modulo 2^32: it must not pass.
+  const std::vector<Point> blocks = {{-2147483000, 0, 0}, {2147483000 - 100, 0, 0}};
+  bdda::rtl::Options options;
+  options.feed = 7;
+  options.taps = 4;
+  const auto rtl = bdda::rtl::run_blocks({2147483000, 0, 0}, blocks, options);
+  EXPECT_EQ(rtl.rejected_blocks, 1);
+  EXPECT_EQ(rtl.entries, 100);
+  const auto expected = golden({{2147483000, 0, 0}, {2147483000 - 100, 0, 0}}, 7, 4);
+  EXPECT_EQ(bdda::first_divergence(expected, rtl.trace), "");
+  ASSERT_FALSE(rtl.trace.samples.empty());
+  EXPECT_EQ(rtl.trace.samples.back().r, (Point{2147483000 - 100, 0, 0}));
+}
+
+TEST(RtlErrors, RejectedLastBlockStillEndsTheProgram) {
+  const auto rtl = bdda::rtl::run_blocks({0, 0, 0}, {{10, 0, 0}, {10, 50000, 0}}, {});
+  EXPECT_EQ(rtl.rejected_blocks, 1);
+  ASSERT_FALSE(rtl.trace.samples.empty());
+  EXPECT_EQ(rtl.trace.samples.back().r, (Point{10, 0, 0}));
+}
+
+TEST(RtlErrors, ProgramsWithoutMotionHaveNoSamples) {
+  const auto empty = bdda::rtl::run_blocks({5, 6, 7}, {}, {});
+  EXPECT_TRUE(empty.trace.samples.empty());
+  EXPECT_NE(empty.status & kDone, 0u);
+  const auto still = bdda::rtl::run_blocks({5, 6, 7}, {{5, 6, 7}, {5, 6, 7}}, {});
+  EXPECT_TRUE(still.trace.samples.empty());
+  EXPECT_EQ(still.entries, 0);
+  EXPECT_TRUE(golden({{5, 6, 7}, {5, 6, 7}, {5, 6, 7}}, 400, 16).samples.empty());
+}
+
+TEST(RtlErrors, SlowConsumerIsCountedAndChangesNoSample) {
+  // The consumer takes a sample on 1 clock in 400 on average: the ISR waits for it.
+  const std::vector<Point> points = {{0, 0, 0}, {30000, 20000, 0}, {-1000, 25000, 300}};
+  bdda::rtl::Options options;
+  options.feed = 250;
+  options.taps = 8;
+  options.clocks_per_tick = 700;
+  options.out_ready_percent = 1;
+  const auto rtl = bdda::rtl::run_program(program_of(points), options);
+  EXPECT_GT(rtl.stream_overflows, 0);
+  EXPECT_NE(rtl.status & kStreamOverflowSeen, 0u);
+  EXPECT_EQ(bdda::first_divergence(golden(points, 250, 8), rtl.trace), "");
+}
+
+TEST(RtlErrors, UnderrunWhenTheRingIsTooSmall) {
+  // N = 256, F = 500: the filter keeps r_raw about 64,000 entries ahead of r, far more than the
+  // ring's 8192, so MAIN cannot keep w >= r_raw + F (contract §4 step 1): underruns, reported.
+  const std::vector<Point> points = {{0, 0, 0}, {32000, 0, 0}, {32000, 32000, 0}};
+  bdda::rtl::Options options;
+  options.feed = 500;
+  options.taps = 256;
+  const auto rtl = bdda::rtl::run_program(program_of(points), options);
+  EXPECT_GT(rtl.underruns, 0);
+  EXPECT_NE(rtl.status & kUnderrunSeen, 0u);
+  // Motion still ends exactly on the last point, and every sample before the first underrun is
+  // the golden one: at tick t <= 16, r_raw = 500 t stays below the 8191 entries MAIN may write.
+  ASSERT_FALSE(rtl.trace.samples.empty());
+  EXPECT_EQ(rtl.trace.samples.back().r, (Point{32000, 32000, 0}));
+  const auto expected = golden(points, 500, 256);
+  for (std::size_t i = 0; i < 15; ++i) EXPECT_EQ(rtl.trace.samples[i], expected.samples[i]);
+}
+
+TEST(RtlErrors, HarnessRefusesWhatTheRtlCannotTake) {
+  bdda::rtl::Options options;
+  options.taps = 512;
+  EXPECT_THROW(bdda::rtl::run_blocks({0, 0, 0}, {{1, 0, 0}}, options), bdda::ValidationError);
+  options.taps = 3;
+  EXPECT_THROW(bdda::rtl::run_blocks({0, 0, 0}, {{1, 0, 0}}, options), bdda::ValidationError);
+  options.taps = 16;
+  options.feed = 0;
+  EXPECT_THROW(bdda::rtl::run_blocks({0, 0, 0}, {{1, 0, 0}}, options), bdda::ValidationError);
+}
+
+}  // namespace
