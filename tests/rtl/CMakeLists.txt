@@ -3,3 +3,12 @@ add_executable(rtl_tests ${rtl_tests})
 target_link_libraries(rtl_tests PRIVATE bdda_rtl bdda_golden bdda_warnings GTest::gtest_main fmt::fmt)
 target_compile_definitions(rtl_tests PRIVATE BDDA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(rtl_tests PROPERTIES LABELS rtl)
+
+# The Icarus run of the same RTL (icarus_test.cpp) compiles the testbench at test time.
+find_program(BDDA_IVERILOG iverilog)
+find_program(BDDA_VVP vvp)
+if(BDDA_IVERILOG AND BDDA_VVP)
+  list(JOIN BDDA_RTL_SOURCES " " rtl_source_list)
+  target_compile_definitions(rtl_tests PRIVATE BDDA_IVERILOG="${BDDA_IVERILOG}"
+    BDDA_VVP="${BDDA_VVP}" BDDA_ICARUS_SOURCES="${BDDA_ICARUS_TB} ${rtl_source_list}")
+endif()
