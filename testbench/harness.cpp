@@ -2,6 +2,7 @@
 // handshakes decided on the values seen before the edge.
 #include "bdda/rtl/harness.h"
 
+#include <algorithm>
 #include <memory>
 #include <random>
 #include <stdexcept>
@@ -10,6 +11,7 @@
 
 #include "Vbdda_top.h"
 #include "bdda/error.h"
+#include "bdda/golden/blocks.h"
 #include "bdda/golden/feed_filter.h"
 #include "bdda/golden/methods.h"
 #include "verilated.h"
@@ -70,14 +72,9 @@ std::uint32_t as_bits(std::int32_t value) {
   return static_cast<std::uint32_t>(value);
 }
 
-}  // namespace
-
-std::uint32_t clocks_per_tick(const Options& o) {
-  if (o.clocks_per_tick != 0) return o.clocks_per_tick;
-  return 2 * static_cast<std::uint32_t>(o.feed) + 128;
-}
-
-Result run_blocks(const Point& start, const std::vector<Point>& blocks, const Options& o) {
+// One run at a given period.
+Result simulate(const Point& start, const std::vector<Point>& blocks, const Options& o,
+                std::uint32_t period) {
   if (o.feed < 1 || o.feed > kMaxFeed)
     throw ValidationError(fmt::format("feed {} BLU/tick is outside 1..{}", o.feed, kMaxFeed));
   const int taps_n = taps_log2(o.taps);
@@ -85,7 +82,6 @@ Result run_blocks(const Point& start, const std::vector<Point>& blocks, const Op
     throw ValidationError(fmt::format("the RTL takes at most {} taps", 1 << kMaxTapsLog2));
   if (o.out_ready_percent < 1 || o.out_ready_percent > 100)
     throw ValidationError("out_ready_percent must be 1..100");
-  const std::uint32_t period = clocks_per_tick(o);
 
   Bench bench(o.fst_path);
   Vbdda_top& top = bench.top();
@@ -163,6 +159,42 @@ Result run_blocks(const Point& start, const std::vector<Point>& blocks, const Op
   result.stream_overflows = top.stream_overflows;
   result.status = top.status;
   result.trace.underruns = result.underruns;
+  return result;
+}
+
+}  // namespace
+
+std::uint32_t auto_clocks_per_tick(const Point& start, const std::vector<Point>& blocks,
+                                   std::int32_t feed) {
+  std::uint64_t cost = 0;
+  std::uint64_t entries = 0;
+  Point a = start;
+  for (const Point& end : blocks) {
+    std::uint64_t s = 0;
+    bool within = true;
+    for (int k = 0; k < 3; ++k) {
+      const std::int64_t d = static_cast<std::int64_t>(end[k]) - a[k];
+      within = within && d >= -kMaxBlockDelta && d <= kMaxBlockDelta;
+      s += static_cast<std::uint64_t>(d * d);
+    }
+    const std::uint32_t l = within ? integer_length(static_cast<std::uint32_t>(s)) : 0;
+    if (within) a = end;  // a rejected block leaves the position where it was
+    entries += l;
+    cost += std::max<std::uint64_t>(l, kBlockClocks);
+  }
+  const auto f = static_cast<std::uint64_t>(feed);
+  const std::uint64_t average = entries == 0 ? 0 : (5 * f * cost + 4 * entries - 1) / (4 * entries);
+  return static_cast<std::uint32_t>(128 + std::max<std::uint64_t>(2 * f, average));
+}
+
+Result run_blocks(const Point& start, const std::vector<Point>& blocks, const Options& o) {
+  if (o.clocks_per_tick != 0) return simulate(start, blocks, o, o.clocks_per_tick);
+  std::uint32_t period = auto_clocks_per_tick(start, blocks, o.feed);
+  Result result = simulate(start, blocks, o, period);
+  for (int retry = 0; retry < 3 && result.underruns > 0; ++retry) {
+    period *= 2;
+    result = simulate(start, blocks, o, period);
+  }
   return result;
 }
 

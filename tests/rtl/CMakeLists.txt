@@ -12,3 +12,8 @@ if(BDDA_IVERILOG AND BDDA_VVP)
   target_compile_definitions(rtl_tests PRIVATE BDDA_IVERILOG="${BDDA_IVERILOG}"
     BDDA_VVP="${BDDA_VVP}" BDDA_ICARUS_SOURCES="${BDDA_ICARUS_TB} ${rtl_source_list}")
 endif()
+
+add_test(NAME rtl.cli
+         COMMAND ${CMAKE_COMMAND} -DBDDA=$<TARGET_FILE:bdda> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_rtl.cmake)
+set_tests_properties(rtl.cli PROPERTIES LABELS rtl)

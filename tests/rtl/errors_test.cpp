@@ -99,6 +99,7 @@ TEST(RtlErrors, UnderrunWhenTheRingIsTooSmall) {
   bdda::rtl::Options options;
   options.feed = 500;
   options.taps = 256;
+  options.clocks_per_tick = 1200;  // ample for MAIN: the ring, not the period, is the limit
   const auto rtl = bdda::rtl::run_program(program_of(points), options);
   EXPECT_GT(rtl.underruns, 0);
   EXPECT_NE(rtl.status & kUnderrunSeen, 0u);
@@ -108,6 +109,25 @@ TEST(RtlErrors, UnderrunWhenTheRingIsTooSmall) {
   EXPECT_EQ(rtl.trace.samples.back().r, (Point{32000, 32000, 0}));
   const auto expected = golden(points, 500, 256);
   for (std::size_t i = 0; i < 15; ++i) EXPECT_EQ(rtl.trace.samples[i], expected.samples[i]);
+}
+
+TEST(RtlHarness, AutoPeriodCoversShortBlocks) {
+  // 200 blocks of l = 5 (3-4-0 steps): MAIN costs 200 * 40 clocks for L = 1000 entries, so at
+  // F = 100 the period is 128 + 1.25 * 100 * 8000 / 1000 = 1128 clocks.
+  std::vector<Point> blocks;
+  for (int i = 1; i <= 200; ++i) blocks.push_back({3 * i, 4 * i, 0});
+  EXPECT_EQ(bdda::rtl::auto_clocks_per_tick({0, 0, 0}, blocks, 100), 1128u);
+  // Long blocks: 2 F + 128.
+  EXPECT_EQ(bdda::rtl::auto_clocks_per_tick({0, 0, 0}, {{30000, 0, 0}}, 100), 328u);
+  bdda::rtl::Options options;
+  options.feed = 100;
+  options.taps = 4;
+  const auto rtl = bdda::rtl::run_blocks({0, 0, 0}, blocks, options);
+  EXPECT_EQ(rtl.clocks_per_tick, 1128u);
+  EXPECT_EQ(rtl.underruns, 0);
+  std::vector<Point> points = {{0, 0, 0}};
+  points.insert(points.end(), blocks.begin(), blocks.end());
+  EXPECT_EQ(bdda::first_divergence(golden(points, 100, 4), rtl.trace), "");
 }
 
 TEST(RtlErrors, HarnessRefusesWhatTheRtlCannotTake) {

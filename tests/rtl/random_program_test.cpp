@@ -24,11 +24,12 @@
 namespace {
 
 // A G-code program in mm with three decimals (so every point is exact in BLU).
-std::string random_gcode(std::mt19937& random) {
+// scale divides the move lengths (a slow feed needs a short program to stay quick).
+std::string random_gcode(std::mt19937& random, int scale) {
   std::uniform_int_distribution<int> kind(0, 9);
   std::uniform_int_distribution<int> start(-200000000, 200000000);
-  std::uniform_int_distribution<int> long_delta(-90000, 90000);
-  std::uniform_int_distribution<int> mid_delta(-3000, 3000);
+  std::uniform_int_distribution<int> long_delta(-90000 / scale, 90000 / scale);
+  std::uniform_int_distribution<int> mid_delta(-3000 / scale, 3000 / scale);
   std::uniform_int_distribution<int> short_delta(-3, 3);
   std::uniform_int_distribution<int> moves(4, 24);
   auto mm = [](long long blu) { return fmt::format("{:.3f}", static_cast<double>(blu) / 1000.0); };
@@ -59,7 +60,7 @@ TEST(RtlRandomPrograms, SampleStreamEqualsTheGoldenTrace) {
     const int taps = 1 << (run == 1 ? 8 : taps_log2(random));
     const int max_feed = std::min(900, 2 * (8192 - 512) / (taps + 4));
     std::uniform_int_distribution<int> feed(1, max_feed);
-    std::istringstream text(random_gcode(random));
+    std::istringstream text(random_gcode(random, run == 0 ? 50 : 1));
     const auto program = bdda::segment_part(bdda::parse_gcode(text, "random"), 4e-4);
     bdda::rtl::Options options;
     options.feed = run == 0 ? 1 : run == 2 ? max_feed : feed(random);

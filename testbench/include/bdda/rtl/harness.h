@@ -20,8 +20,11 @@ inline constexpr int kMaxTapsLog2 = 8;
 struct Options {
   std::int32_t feed = 400;  // F, BLU per tick
   int taps = 16;            // N, a power of two <= 2^kMaxTapsLog2
-  // Clocks per sampling period; 0 picks 2 F + 128, which lets the DDA (one step per clock) stay
-  // ahead of the ISR. The model takes ticks from the harness (CLOCKS_PER_TICK = 0, tick_in).
+  // Clocks per sampling period. The model takes its ticks from the harness (CLOCKS_PER_TICK = 0,
+  // tick_in), so that a simulation can use far fewer clocks per tick than the hardware (100,000
+  // at 50 MHz and 2 ms) and still keep MAIN ahead of the ISR. 0: auto_clocks_per_tick(), doubled
+  // (up to 3 times) while the run has underruns, since an underrun caused by a short simulated
+  // period says nothing about the hardware.
   std::uint32_t clocks_per_tick = 0;
   std::string fst_path;  // FST waves of the whole run when not empty
   // The consumer takes an offered sample with this probability per clock (100: always); less
@@ -50,7 +53,12 @@ Result run_blocks(const Point& start, const std::vector<Point>& blocks, const Op
 // The host's side for a program: plan_blocks (contract §2 splitting), then run_blocks.
 Result run_program(const Program& program, const Options& options);
 
-// Clocks per tick that options resolve to.
-std::uint32_t clocks_per_tick(const Options& options);
+// MAIN's cost in clocks: one per DDA step, and about kBlockClocks per block for the segment
+// processor (deltas, squares, square root), which overlaps the previous block's steps.
+inline constexpr std::uint32_t kBlockClocks = 40;
+// A period that keeps MAIN ahead of the ISR on average: 128 + max(2 F, 1.25 F C / L), where C is
+// MAIN's total cost and L the entries (the ring's B/2 head start absorbs local bursts).
+std::uint32_t auto_clocks_per_tick(const Point& start, const std::vector<Point>& blocks,
+                                   std::int32_t feed);
 
 }  // namespace bdda::rtl

@@ -1,0 +1,41 @@
+# `bdda rtl` end to end: the paper case's trace file has the contract's sha256 (§4), the summary
+# says it matches the golden model, --fst writes waves, and bad options fail with an error.
+# Run as: cmake -DBDDA=<bdda executable> -DWORK=<scratch dir> -P cli_rtl.cmake
+file(MAKE_DIRECTORY ${WORK})
+
+execute_process(COMMAND ${BDDA} rtl --case paper --trace ${WORK}/paper.csv
+                        --summary ${WORK}/paper.json
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "bdda rtl --case paper failed (${rc}): ${err}")
+endif()
+file(SHA256 ${WORK}/paper.csv digest)
+if(NOT digest STREQUAL "0b6302edd0577f262466a53f39fc89e1e73810df547aa676ca61287ce03ff2c8")
+  message(FATAL_ERROR "paper trace sha256 ${digest}")
+endif()
+file(READ ${WORK}/paper.json summary)
+foreach(key match first_divergence ticks entries blocks points underruns rejected_blocks)
+  string(JSON value GET "${summary}" ${key})
+  set(json_${key} "${value}")
+endforeach()
+string(JSON divergence_type TYPE "${summary}" first_divergence)
+if(NOT json_match STREQUAL "ON" OR NOT divergence_type STREQUAL "NULL" OR
+   NOT json_ticks EQUAL 3176 OR NOT json_entries EQUAL 1264104 OR NOT json_points EQUAL 2502 OR
+   NOT json_underruns EQUAL 0 OR NOT json_rejected_blocks EQUAL 0)
+  message(FATAL_ERROR "unexpected summary: ${summary}")
+endif()
+
+file(WRITE ${WORK}/square.nc "G21 G90\nG01 X2. Y0. F3000\nX2. Y2.\nX0. Y2. Z-0.1\nX0. Y0. Z0.\n")
+execute_process(COMMAND ${BDDA} rtl ${WORK}/square.nc --taps 4 --fst ${WORK}/square.fst
+                        --trace ${WORK}/square.csv
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+file(SIZE ${WORK}/square.fst fst_size)
+if(NOT rc EQUAL 0 OR fst_size LESS 1000)
+  message(FATAL_ERROR "bdda rtl FILE --fst failed (${rc}, ${fst_size} bytes): ${err}")
+endif()
+
+execute_process(COMMAND ${BDDA} rtl --case paper --taps 3 --trace ${WORK}/bad.csv
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "bdda: error: .*power of two")
+  message(FATAL_ERROR "bdda rtl --taps 3 should fail: ${rc} ${err}")
+endif()
