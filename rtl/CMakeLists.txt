@@ -15,10 +15,29 @@ find_program(BDDA_VERILATOR verilator)
 find_program(BDDA_YOSYS yosys)
 find_program(BDDA_NEXTPNR nextpnr-ice40)
 
+set(BDDA_FPGA_SOURCES ${BDDA_RTL_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/fpga/bdda_fpga_top.v)
+
 if(BDDA_VERILATOR)
+  # verilator -Wall must be clean for the core (with the defaults and with the harness's
+  # parameters) and for the synthesis top.
   add_test(NAME rtl.lint
            COMMAND ${BDDA_VERILATOR} --lint-only -Wall --top-module bdda_top ${BDDA_RTL_SOURCES})
-  set_tests_properties(rtl.lint PROPERTIES LABELS rtl)
+  add_test(NAME rtl.lint_harness_parameters
+           COMMAND ${BDDA_VERILATOR} --lint-only -Wall --top-module bdda_top -GCLOCKS_PER_TICK=0
+                   -GRING_LOG2=13 -GMAX_TAPS_LOG2=8 ${BDDA_RTL_SOURCES})
+  add_test(NAME rtl.lint_fpga_top
+           COMMAND ${BDDA_VERILATOR} --lint-only -Wall --top-module bdda_fpga_top
+                   ${BDDA_FPGA_SOURCES})
+  set_tests_properties(rtl.lint rtl.lint_harness_parameters rtl.lint_fpga_top
+                       PROPERTIES LABELS rtl)
+endif()
+
+if(BDDA_YOSYS)
+  add_test(NAME rtl.synth_ice40
+           COMMAND ${CMAKE_COMMAND} -DYOSYS=${BDDA_YOSYS} "-DSOURCES=${BDDA_FPGA_SOURCES}"
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/synth_check
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/fpga/synth_check.cmake)
+  set_tests_properties(rtl.synth_ice40 PROPERTIES LABELS rtl TIMEOUT 120)
 endif()
 
 if(BDDA_YOSYS AND BDDA_NEXTPNR)
