@@ -108,6 +108,7 @@ class FakeDsp : public sc_module {
 
   void boot() {
     wait(config_.boot_delay);
+    wr(DP_MAGIC, 0);  // the host must not trust the RAM's power-up content
     std::vector<uint16_t> snapshot;
     if (config_.hold_semaphore_at_boot > SC_ZERO_TIME) {
       wr(DP_SEM_WINDOW + DP_SEM_PARAMS, 0);
