@@ -28,3 +28,6 @@ target_include_directories(sc_protocol_tests PRIVATE ${PROJECT_SOURCE_DIR}/firmw
 target_compile_definitions(sc_protocol_tests PRIVATE BDDA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(sc_protocol_tests PRIVATE GTest::gtest_main bdda_warnings)
 gtest_discover_tests(sc_protocol_tests PROPERTIES LABELS sc)
+
+set(BDDA_SC_TEST_LIBS bdda_sc_board)
+bdda_sc_test(sc_board_tests external_bus_test.cpp)
