@@ -1004,7 +1004,8 @@ uint64_t Core::run(uint64_t max_cycles) {
   const uint64_t start = cycle_;
   const uint64_t limit = max_cycles > UINT64_MAX - start ? UINT64_MAX : start + max_cycles;
   if (halted_) return 0;
-  while (cycle_ < limit) {
+  end_run_ = false;
+  while (cycle_ < limit && !end_run_) {
     if (cycle_ >= next_event_) process_events();
     int irq = -1;
     if (irq_hold_) {

@@ -10,6 +10,8 @@
 //                                    // (may exceed `max` by the penalty cycles of the last
 //                                    // instruction). Returns early when the core is in IDLE and
 //                                    // nothing internal (timer, pending latch) can wake it.
+//   core.end_run();                  // from inside ExternalPort::access(): run() returns after
+//                                    // the instruction in progress
 //   core.raise_irq(0..2);            // edge on IRQ0..2 (latched after the pin synchroniser)
 //   core.set_irq_level(pin, level);  // level-sensitive pins (MODE2.IRQxE = 0)
 //   core.set_flag_input(n, level);   // FLAG0..3 inputs
@@ -104,6 +106,9 @@ class Core {
   State& state() { return s_; }
   const State& state() const { return s_; }
   void set_commit_hook(CommitHook* hook) { hook_ = hook; }
+  // Makes the current run() return after the instruction in progress (a SystemC wrapper whose
+  // external access just scheduled a board event the core must not run past).
+  void end_run() { end_run_ = true; }
 
   // Memory as the core sees it (internal, IOP, external through the port; no timing).
   void write_pm48(uint32_t address, uint64_t word);
@@ -195,6 +200,7 @@ class Core {
   uint64_t instret_ = 0;
   bool idle_ = false;
   bool halted_ = false;
+  bool end_run_ = false;
 
   // Per-instruction scratch.
   uint32_t next_pc_ = 0;
