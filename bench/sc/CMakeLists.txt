@@ -15,3 +15,11 @@ bdda_sc_bench(bench_sc_timer timer_bench.cpp bdda_sc_timer)
 bdda_sc_bench(bench_sc_protocol protocol_bench.cpp bdda_sc_host bdda_sc_timer)
 # The protocol bench reuses the test bench (host + DPRAM + timer + fake DSP).
 target_include_directories(bench_sc_protocol PRIVATE ${PROJECT_SOURCE_DIR}/tests/sc)
+
+# The ADSP-21062 model on the board's bus with the timer: (a) idling between ticks, (b) computing.
+foreach(mode idle_tick compute)
+  bdda_sc_bench(bench_sc_board_${mode} board_bench.cpp bdda_sc_board)
+  target_compile_definitions(bench_sc_board_${mode} PRIVATE BDDA_FIRMWARE_DIR="${BDDA_FIRMWARE_DIR}"
+                             BDDA_BENCH_FIRMWARE="test_${mode}")
+  add_dependencies(bench_sc_board_${mode} firmware_test_${mode})
+endforeach()

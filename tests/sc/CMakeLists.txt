@@ -31,3 +31,17 @@ gtest_discover_tests(sc_protocol_tests PROPERTIES LABELS sc)
 
 set(BDDA_SC_TEST_LIBS bdda_sc_board)
 bdda_sc_test(sc_board_tests external_bus_test.cpp)
+
+# The ADSP-21062 module and the board with small test firmware, assembled at build time.
+foreach(program irq_count idle_tick dpram_echo compute relay)
+  bdda_firmware_image(test_${program} ${CMAKE_CURRENT_SOURCE_DIR}/firmware/${program}.asm)
+endforeach()
+set(BDDA_SC_TEST_LIBS bdda_sc_board)
+bdda_sc_test(sc_adsp21062_tests adsp21062_test.cpp)
+target_compile_definitions(sc_adsp21062_tests PRIVATE BDDA_TEST_FIRMWARE_DIR="${BDDA_FIRMWARE_DIR}")
+add_dependencies(sc_adsp21062_tests firmware_test_irq_count firmware_test_idle_tick
+                 firmware_test_dpram_echo)
+
+bdda_sc_test(sc_board_top_tests board_test.cpp)
+target_compile_definitions(sc_board_top_tests PRIVATE BDDA_TEST_FIRMWARE_DIR="${BDDA_FIRMWARE_DIR}")
+add_dependencies(sc_board_top_tests firmware_test_relay)

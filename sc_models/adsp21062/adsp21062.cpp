@@ -1,0 +1,230 @@
+#include "adsp21062/adsp21062.h"
+
+#include <algorithm>
+#include <cstring>
+
+#include "adsp21062/core/timing.h"
+#include "bdda/error.h"
+#include "idt7024/dpram_access.h"
+
+namespace bdda::sc {
+
+using sc_core::sc_time;
+using sc_core::SC_ZERO_TIME;
+namespace iss = sharc::iss;
+
+Adsp21062::Adsp21062(sc_core::sc_module_name name, sc_time clock, uint64_t quantum_cycles)
+    : sc_module(name),
+      ext("ext"),
+      irq("irq", 3),
+      flag_out("flag_out", 4),
+      flag_in("flag_in", 4),
+      core_(*this),
+      clock_(clock),
+      quantum_(quantum_cycles) {
+  if (clock_ <= SC_ZERO_TIME || quantum_ == 0) {
+    throw ValidationError(std::string(this->name()) + ": need a positive clock and quantum");
+  }
+  SC_HAS_PROCESS(Adsp21062);
+  SC_THREAD(run);
+}
+
+void Adsp21062::load(const sharc::Image& image) {
+  for (const auto& [address, word] : image.code) core_.write_pm48(address, word);
+  for (const auto& [address, value] : image.pm_data) core_.write_dm32(address, value);
+  for (const auto& [address, value] : image.dm_data) core_.write_dm32(address, value);
+  core_.reset();
+}
+
+DspState Adsp21062::dsp_state() const {
+  if (halted() || core_.halted()) return DspState::halted;
+  if (core_.idle()) return DspState::idle;
+  return core_.state().imaskp != 0 ? DspState::isr : DspState::main;
+}
+
+uint64_t Adsp21062::cycle_at(const sc_time& t) const {
+  const uint64_t c = clock_.value();
+  return (t.value() + c - 1) / c;
+}
+
+sc_time Adsp21062::pending_horizon() const {
+  return sc_core::sc_time_stamp() + sc_core::sc_time_to_pending_activity();
+}
+
+uint32_t Adsp21062::hold_cycles(uint32_t address) const {
+  // The bus cycle the core drives: 1 + the bank's programmed wait states when the wait mode
+  // counts them (modes 01, 10, 11), one cycle in ACK-only mode (sharc.md §8.3).
+  const iss::State& s = core_.state();
+  const int region = iss::timing::external_bank(address, s.iop.reg[iss::IopRegisters::SYSCON]);
+  uint32_t mode = 0, states = 0;
+  iss::timing::wait_fields(s.iop.reg[iss::IopRegisters::WAIT], region, mode, states);
+  return mode == 0 ? 1 : 1 + states;
+}
+
+uint32_t Adsp21062::access(iss::ExternalAccess& a) {
+  ++accesses_;
+  const uint32_t hold = hold_cycles(a.address);
+  const sc_time start = time_of(a.cycle + idle_skipped_);
+  // An access that starts beyond the next board event waits for it (the slice normally ends
+  // first; this catches an instruction that overshoots the slice by its own stall cycles).
+  if (start > pending_horizon()) wait(start - sc_core::sc_time_stamp());
+  const sc_time now = sc_core::sc_time_stamp();
+  sc_time delay = start > now ? start - now : SC_ZERO_TIME;
+  const sc_time before = delay;
+
+  uint32_t value = static_cast<uint32_t>(a.data);
+  unsigned char data[4];
+  std::memcpy(data, &value, sizeof data);
+  DpramAccess timing;
+  timing.hold = time_of(hold);
+  timing.clock = clock_;
+  tx_.set_command(a.write ? tlm::TLM_WRITE_COMMAND : tlm::TLM_READ_COMMAND);
+  tx_.set_address(a.address);
+  tx_.set_data_ptr(data);
+  tx_.set_data_length(4);
+  tx_.set_streaming_width(4);
+  tx_.set_byte_enable_ptr(nullptr);
+  tx_.set_dmi_allowed(false);
+  tx_.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+  tx_.set_extension(&timing);
+  ext->b_transport(tx_, delay);
+  tx_.clear_extension(&timing);
+  if (tx_.is_response_error()) {
+    throw iss::Error(core_.state().pc, a.address,
+                     std::string(a.write ? "external write to " : "external read from ") +
+                         "address with no device (" + tx_.get_response_string() + ")");
+  }
+  if (!a.write) {
+    std::memcpy(&value, data, sizeof value);
+    a.data = value;
+  }
+  if (timing.busy_wait > SC_ZERO_TIME) ++busy_stalls_;
+  // A new board event earlier than the slice's end (INT_L raised, INT_R cleared, BUSY): stop
+  // after this instruction so the core does not run past it.
+  const uint64_t event_cycle = cycle_at(pending_horizon());
+  if (event_cycle < slice_limit_) {
+    slice_limit_ = event_cycle;
+    slice_ended_ = true;
+    core_.end_run();
+  }
+  // ACK: the device held the access for (busy wait + hold), in whole DSP cycles.
+  const sc_time took = delay - before;
+  const uint64_t cycles = (took.value() + clock_.value() - 1) / clock_.value();
+  return static_cast<uint32_t>(std::max<uint64_t>(cycles, 1));
+}
+
+void Adsp21062::apply_pins() {
+  for (int p = 0; p < 3; ++p) {
+    const bool level = irq[p].read();
+    if (level != pins_seen_[p]) {
+      pins_seen_[p] = level;
+      core_.set_irq_level(p, level);
+    }
+  }
+  for (int f = 0; f < 4; ++f) {
+    const bool level = flag_in[f].read();
+    if (level != flags_in_seen_[f]) {
+      flags_in_seen_[f] = level;
+      core_.set_flag_input(f, level);
+    }
+  }
+}
+
+void Adsp21062::publish_flags() {
+  // ASTAT FLG0-3 (bits 19-22) of the pins MODE2.FLG0O-FLG3O (bits 15-18) makes outputs.
+  const iss::State& s = core_.state();
+  const uint8_t outputs = static_cast<uint8_t>((s.mode2 >> 15) & 0xF);
+  const uint8_t levels = static_cast<uint8_t>(((s.astat >> 19) & 0xF) & outputs);
+  if (levels == flags_out_seen_) return;
+  for (int f = 0; f < 4; ++f) {
+    if (((levels ^ flags_out_seen_) >> f) & 1) flag_out[f].write((levels >> f) & 1);
+  }
+  flags_out_seen_ = levels;
+}
+
+void Adsp21062::publish_state() {
+  if (!tracing_) return;
+  state_.write(static_cast<int>(dsp_state()));
+  pc_.write(core_.state().pc);
+}
+
+void Adsp21062::stop_with(const std::string& why) {
+  error_ = why;
+  publish_state();
+  stopped_.notify(SC_ZERO_TIME);
+}
+
+void Adsp21062::run_slice(uint64_t limit) {
+  if (tracing_) {
+    run_traced(limit);
+  } else {
+    core_.run(limit - cycles());
+  }
+}
+
+void Adsp21062::run_traced(uint64_t limit) {
+  // One instruction at a time; a change of state is published at the cycle it happens.
+  DspState last = dsp_state();
+  while (cycles() < std::min(limit, slice_limit_) && !slice_ended_) {
+    const uint64_t at = cycles();
+    const uint64_t ran = core_.run(core_.idle() ? slice_limit_ - at : 1);
+    if (ran == 0) break;  // asleep in IDLE
+    const DspState now_state = dsp_state();
+    if (now_state != last) {
+      last = now_state;
+      const sc_time t = time_of(cycles());
+      if (t > sc_core::sc_time_stamp() && t < pending_horizon()) {
+        wait(t - sc_core::sc_time_stamp());
+      }
+      publish_state();
+    }
+  }
+}
+
+void Adsp21062::run() {
+  const sc_core::sc_event_or_list pins =
+      irq[0].value_changed_event() | irq[1].value_changed_event() | irq[2].value_changed_event();
+  for (;;) {
+    if (halted()) return;
+    // Everything due now happens first: a pin changes one delta after its cause.
+    while (sc_core::sc_pending_activity_at_current_time()) wait(SC_ZERO_TIME);
+    const sc_time now = sc_core::sc_time_stamp();
+    const uint64_t now_cycle = cycle_at(now);
+    if (cycles() < now_cycle) idle_skipped_ += now_cycle - cycles();  // woke from IDLE
+    if (time_of(cycles()) > now) {  // the core is ahead: let the board catch up
+      wait(time_of(cycles()) - now);
+      continue;
+    }
+    apply_pins();
+    const uint64_t start = cycles();
+    const uint64_t board_event = cycle_at(pending_horizon());
+    const uint64_t limit = std::max(start + 1, std::min(start + quantum_, board_event));
+    slice_limit_ = limit;
+    slice_ended_ = false;
+    ++slices_;
+    try {
+      run_slice(limit);
+    } catch (const iss::Error& e) {
+      stop_with(e.what());
+      continue;
+    }
+    publish_flags();
+    publish_state();
+    if (core_.idle() && !slice_ended_ && cycles() < limit) {
+      wait(pins);  // IDLE and nothing internal can wake the core: sleep until a pin changes
+      continue;
+    }
+    const sc_time done = time_of(cycles());
+    if (done > sc_core::sc_time_stamp()) wait(done - sc_core::sc_time_stamp());
+  }
+}
+
+void Adsp21062::trace(sc_core::sc_trace_file* tf) {
+  tracing_ = true;
+  const std::string prefix = std::string(name()) + ".";
+  sc_core::sc_trace(tf, state_, prefix + "state");
+  sc_core::sc_trace(tf, pc_, prefix + "pc");
+  for (int p = 0; p < 3; ++p) sc_core::sc_trace(tf, irq[p], prefix + "irq" + std::to_string(p));
+}
+
+}  // namespace bdda::sc

@@ -1,0 +1,38 @@
+// One board simulation from start to end (one SystemC elaboration: call once per process).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <systemc>
+
+#include "bdda/sharc/image.h"
+#include "board/board_config.h"
+#include "host/host.h"
+
+namespace bdda::sc {
+
+struct BoardRun {
+  HostReport host;                   // how the host stopped, the DSP's final status words
+  std::vector<HostSample> samples;   // the host's trace
+  std::string dsp_error;             // the ISS stopped on this (empty: it did not)
+  uint64_t cycles = 0;               // DSP cycles simulated (incl. IDLE)
+  uint64_t instructions = 0;         // DSP instructions executed
+  uint64_t dsp_accesses = 0;         // external accesses of the DSP
+  uint64_t dsp_busy_stalls = 0;      // of them held by BUSY
+  uint64_t ordering_violations = 0;  // IDT7024: accesses presented out of time order (0)
+  uint64_t timer_ticks = 0;          // expiries of the board timer
+  double simulated_seconds = 0;
+  double host_seconds = 0;  // wall-clock time of the simulation
+};
+
+// The firmware image of config.firmware_image: a text image (docs/sharc-image-format.md), or an
+// assembly source (.asm, assembled now with firmware/ as include directory).
+sharc::Image load_firmware(const std::string& path, const std::string& include_dir = "");
+
+// Elaborates the board, simulates until the host is done, the DSP stops on an error, or `limit`.
+BoardRun run_board(const BoardConfig& config, const MotionProgram& program,
+                   const sharc::Image& firmware, sc_core::sc_time limit);
+
+}  // namespace bdda::sc
