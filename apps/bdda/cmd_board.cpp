@@ -81,6 +81,9 @@ bool dsp_failed(const bdda::sc::BoardRun& r) {
 
 std::string dsp_verdict(const bdda::sc::BoardRun& r) {
   if (!r.dsp_error.empty()) return "ISS stopped: " + r.dsp_error;
+  if (r.host.stop == bdda::sc::HostStop::running)
+    return "the simulation reached its time limit (" + std::to_string(r.simulated_seconds) +
+           " s) before the host finished";
   std::string s = std::string("host: ") + bdda::sc::to_string(r.host.stop) + " (" + r.host.detail +
                   "), DSP status " +
                   bdda::dpram::to_string(static_cast<bdda::dpram::Status>(r.host.dsp_status)) +

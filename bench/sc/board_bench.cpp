@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 
+#include <tlm_utils/simple_initiator_socket.h>
 #include <systemc>
 
 #include "adsp21062/adsp21062.h"
@@ -27,6 +28,7 @@ struct DspOnBus : sc_module {
   ExternalBus bus;
   Idt7024 dpram;
   IntervalTimer timer;
+  tlm_utils::simple_initiator_socket<DspOnBus> host{"host"};  // the left port, idle here
   sc_signal<bool> low{"low", false};
 
   explicit DspOnBus(sc_module_name name)
@@ -37,6 +39,7 @@ struct DspOnBus : sc_module {
         timer("timer") {
     dsp.ext.bind(bus.dsp);
     bus.dpram.bind(dpram.right);
+    host.bind(dpram.left);
     dsp.irq[0](low);
     dsp.irq[1](dpram.int_r);
     dsp.irq[2](timer.irq);
