@@ -67,7 +67,11 @@ uint32_t Adsp21062::access(iss::ExternalAccess& a) {
   const sc_time start = time_of(a.cycle + idle_skipped_);
   // An access that starts beyond the next board event waits for it (the slice normally ends
   // first; this catches an instruction that overshoots the slice by its own stall cycles).
-  if (start > pending_horizon()) wait(start - sc_core::sc_time_stamp());
+  if (start > pending_horizon()) {
+    wait(start - sc_core::sc_time_stamp());
+    slice_ended_ = true;  // pins may have changed meanwhile: hand them over after this instruction
+    core_.end_run();
+  }
   const sc_time now = sc_core::sc_time_stamp();
   sc_time delay = start > now ? start - now : SC_ZERO_TIME;
   const sc_time before = delay;
