@@ -84,6 +84,36 @@ TEST(Adsp21062, DpramEchoThroughTheDecoderAndTheIdt7024) {
   EXPECT_FALSE(b.dsp.halted());
 }
 
+TEST(Adsp21062, FlagInputIsSeenByTheFirmware) {
+  // MAIN spins on FLAG0_IN (an input after reset: MODE2.FLG0O = 0), then stores 1 to word 0x100.
+  const auto image = sharc::assemble(R"(
+.SEGMENT/PM seg_rth;
+        NOP; NOP; NOP; NOP;
+        NOP; JUMP start; NOP; NOP;
+.ENDSEG;
+.SEGMENT/PM seg_pmco;
+start:  IF NOT FLAG0_IN JUMP start;
+        R0 = 1;
+        DM(0x400100) = R0;
+        IDLE;
+.ENDSEG;
+)")
+                         .image;
+  DpramBench b("b", image);
+  uint16_t before = 0xFFFF, after = 0xFFFF;
+  b.script = [&](DpramBench& h) {
+    wait(sc_time(9, SC_US));
+    before = h.access(false, 0x100, 0);  // 9..10 us
+    h.dsp.flag_in[0].write(true);        // at 10 us
+    wait(sc_time(1, SC_US));             // 40 cycles: the loop (3 cycles) sees it, R0, store
+    after = h.access(false, 0x100, 0);
+  };
+  sc_start(sc_time(100, SC_US));
+  EXPECT_EQ(before, 0u);
+  EXPECT_EQ(after, 1u);
+  EXPECT_EQ(b.dsp.dsp_state(), DspState::idle);
+}
+
 TEST(Adsp21062, AccessWithoutADeviceStopsTheDsp) {
   const auto image = sharc::assemble(R"(
 .SEGMENT/PM seg_rth;
