@@ -1,6 +1,7 @@
 #include "adsp21062/adsp21062.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 
 #include "adsp21062/core/timing.h"
@@ -94,9 +95,12 @@ uint32_t Adsp21062::access(iss::ExternalAccess& a) {
   ext->b_transport(tx_, delay);
   tx_.clear_extension(&timing);
   if (tx_.is_response_error()) {
-    throw iss::Error(core_.state().pc, a.address,
-                     std::string(a.write ? "external write to " : "external read from ") +
-                         "address with no device (" + tx_.get_response_string() + ")");
+    char where[16];
+    std::snprintf(where, sizeof where, "0x%06X", static_cast<unsigned>(a.address));
+    const uint32_t pc = core_.state().pc;
+    throw iss::Error(pc, core_.read_pm48(pc),
+                     std::string(a.write ? "external write to " : "external read from ") + where +
+                         ": no device there (" + tx_.get_response_string() + ")");
   }
   if (!a.write) {
     std::memcpy(&value, data, sizeof value);
