@@ -207,6 +207,8 @@ bdda::cli::Command reg("board", [](CLI::App& app) {
       json["dsp_external_accesses"] = r.dsp_accesses;
       json["dsp_busy_stalls"] = r.dsp_busy_stalls;
       json["dpram_ordering_violations"] = r.ordering_violations;
+      json["block_slots"] = r.block_slots;
+      json["sample_slots"] = r.sample_slots;
       bdda::cli::write_json(args->motion.summary, json);
     }
     bool failed = false;

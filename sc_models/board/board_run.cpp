@@ -5,6 +5,7 @@
 #include "bdda/sharc/assembler.h"
 #include "board/board.h"
 #include "board/vcd_trace.h"
+#include "dpram_protocol.h"
 
 namespace bdda::sc {
 
@@ -45,6 +46,10 @@ BoardRun run_board(const BoardConfig& config, const MotionProgram& program,
   r.dsp_busy_stalls = board.dsp.busy_stalls();
   r.ordering_violations = board.dpram.ordering_violations();
   r.timer_ticks = board.timer.expiries();
+  r.block_slots = board.dpram.peek(DP_BLK_SLOTS);
+  r.sample_slots = board.dpram.peek(DP_SMP_SLOTS);
+  r.geometry_as_configured =
+      r.block_slots == config.block_slots && r.sample_slots == config.sample_slots;
   r.simulated_seconds = sc_core::sc_time_stamp().to_seconds();
   r.host_seconds = std::chrono::duration<double>(t1 - t0).count();
   return r;

@@ -23,6 +23,9 @@ struct BoardRun {
   uint64_t dsp_busy_stalls = 0;      // of them held by BUSY
   uint64_t ordering_violations = 0;  // IDT7024: accesses presented out of time order (0)
   uint64_t timer_ticks = 0;          // expiries of the board timer
+  unsigned block_slots = 0;          // ring geometry the firmware published in the DPRAM
+  unsigned sample_slots = 0;
+  bool geometry_as_configured = false;  // equal to BoardConfig::block_slots / sample_slots
   double simulated_seconds = 0;
   double host_seconds = 0;  // wall-clock time of the simulation
 };

@@ -44,6 +44,9 @@ TEST(Board, RelaysEveryBlockAsOneSamplePerTick) {
   EXPECT_EQ(r.host.dsp_ticks, program.blocks.size());
   EXPECT_EQ(r.host.blocks_sent, program.blocks.size());
   EXPECT_EQ(r.ordering_violations, 0u);
+  EXPECT_EQ(r.block_slots, unsigned{DP_BLK_RING_SLOTS});
+  EXPECT_EQ(r.sample_slots, unsigned{DP_SMP_RING_SLOTS});
+  EXPECT_TRUE(r.geometry_as_configured);
   // One sample per 2 ms tick: about 300 ticks of 80,000 cycles, most of them asleep in IDLE.
   EXPECT_GE(r.timer_ticks, 300u);
   EXPECT_LT(r.timer_ticks, 320u);
