@@ -106,6 +106,8 @@
 
 /* ==== Reset ================================================================================ */
 start:
+        R0 = 0;
+        DM(DP(DP_MAGIC)) = R0;                  /* first: the host must not trust old words */
         R0 = WAIT_VALUE;
         DM(WAIT_REG) = R0;
         L0 = 0; L1 = 0; L2 = 0; L3 = 0; L4 = 0; L5 = 0; L6 = 0; L7 = 0;
