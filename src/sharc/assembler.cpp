@@ -153,7 +153,7 @@ class Assembler {
         const std::string q = upper(tokens_[i].text);
         if (q == "PM" || q == "DM")
           space = q == "PM" ? Space::PM : Space::DM;
-        else if (q != "CODE" && q != "DATA" && q != "SEG_INIT")
+        else if (q != "CODE" && q != "DATA" && q != "RAM" && q != "ROM")
           fail_at(tokens_[i].loc, "unknown segment qualifier /" + q);
         ++i;
       }

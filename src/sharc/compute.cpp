@@ -411,6 +411,17 @@ Compute decode_compute(std::uint32_t f) {
   return c;
 }
 
+Compute shift_immediate_compute(const Decoded& d) {
+  Compute c;
+  if (d.form != Form::Type6Shift && d.form != Form::Type6ShiftMove)
+    return invalid(c, "not a type 6 instruction");
+  c.kind = ComputeKind::Shift;
+  c.opcode = static_cast<std::uint8_t>(d.shiftop << 2);
+  c.rn = d.rn;
+  c.rx = d.rx;
+  return c;
+}
+
 std::uint32_t encode_compute(const Compute& c) {
   auto reg = [](int r, int base, int span, const char* what) {
     if (r < base || r >= base + span)

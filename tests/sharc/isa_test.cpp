@@ -139,3 +139,15 @@ TEST(SharcIsaEncode, FieldOverflowThrows) {
   d.imm = -32;
   EXPECT_NO_THROW(sh::encode(d));
 }
+
+TEST(SharcIsaDecode, ShiftImmediateAsCompute) {
+  const auto d = sh::decode(0x023E08100834);  // R3 = FEXT R4 BY 8:4
+  ASSERT_TRUE(d.valid) << d.reason;
+  const auto c = sh::shift_immediate_compute(d);
+  EXPECT_EQ(c.kind, sh::ComputeKind::Shift);
+  EXPECT_EQ(c.opcode, 0x40);  // register-form FEXT (§3.4)
+  EXPECT_EQ(c.rn, 3);
+  EXPECT_EQ(c.rx, 4);
+  EXPECT_EQ(d.imm & 63, 8);
+  EXPECT_EQ(d.imm >> 6, 4);
+}

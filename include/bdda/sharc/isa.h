@@ -210,6 +210,12 @@ struct Compute {
 Compute decode_compute(std::uint32_t field23);
 std::uint32_t encode_compute(const Compute& compute);  // throws std::invalid_argument
 
+// Type 6 (immediate shift) as the equivalent shifter compute: kind Shift, opcode = shiftop << 2
+// (the register-form op8 of §3.4), rn/rx from the word, ry = 0. The immediate is the word's
+// 12-bit data (Decoded::imm): an 8-bit signed count/bit number in data[7:0], or for
+// FEXT/FDEP bit6 = data[5:0], len6 = data[11:6].
+Compute shift_immediate_compute(const Decoded& type6);
+
 // ---- register names and conditions (§2, §4) ------------------------------------------------
 // Name of a universal register code, or nullptr when the code names no register.
 const char* ureg_name(std::uint8_t code);
