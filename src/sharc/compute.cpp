@@ -25,11 +25,19 @@ std::vector<std::string> split(const std::string& text) {
 }
 
 void add(std::vector<ComputeOp>& ops, OpClass cls, int opcode, const std::string& text) {
-  ComputeOp op{cls, static_cast<std::uint8_t>(opcode), split(text), 0};
+  ComputeOp op{cls, static_cast<std::uint8_t>(opcode), split(text), 0, {}, 1};
+  int depth = 0;
   for (const auto& t : op.tokens) {
     Slot s;
     bool f;
-    if (placeholder_slot(t, s, f)) op.slots_used |= static_cast<std::uint16_t>(1u << s);
+    if (placeholder_slot(t, s, f)) {
+      op.slots_used |= static_cast<std::uint16_t>(1u << s);
+      op.kind.push_back(static_cast<std::uint8_t>(s | (f ? kFloatFlag : 0)));
+    } else {
+      op.kind.push_back(t == "#" ? kExprToken : kLiteralToken);
+    }
+    depth += (t == "(") - (t == ")");
+    if (depth == 0 && t == ",") ++op.parts;
   }
   ops.push_back(std::move(op));
 }

@@ -48,7 +48,15 @@ struct ComputeOp {
   std::uint8_t opcode;  // op8, op6, 2/3 (MultiDual), T*16+mreg (MrTransfer)
   std::vector<std::string> tokens;
   std::uint16_t slots_used = 0;  // bit per Slot
+  // Per token, precomputed: kExprToken ('#'), kLiteralToken, or the Slot of a placeholder
+  // (+ kFloatFlag for an F placeholder); and the number of comma-separated parts.
+  std::vector<std::uint8_t> kind;
+  std::uint8_t parts = 1;
 };
+
+constexpr std::uint8_t kLiteralToken = 0xFF;
+constexpr std::uint8_t kExprToken = 0xFE;
+constexpr std::uint8_t kFloatFlag = 0x80;
 
 const std::vector<ComputeOp>& compute_ops();
 const ComputeOp* find_op(OpClass cls, std::uint8_t opcode);

@@ -148,16 +148,15 @@ class Statement {
   }
 
   // ---- compute templates ------------------------------------------------------------------
-  bool match(const std::vector<std::string>& tpl, size_t ti, size_t si, size_t se,
-             Matched& m) const {
-    if (ti == tpl.size()) return si == se;
-    const std::string& tt = tpl[ti];
-    if (tt == "#") {
+  bool match(const ComputeOp& op, size_t ti, size_t si, size_t se, Matched& m) const {
+    if (ti == op.tokens.size()) return si == se;
+    const std::uint8_t kind = op.kind[ti];
+    if (kind == kExprToken) {
       for (size_t end = si + 1; end <= se; ++end) {
         if (!syntax_ok(si, end)) continue;
         Matched copy = m;
         copy.exprs.push_back({si, end});
-        if (match(tpl, ti + 1, end, se, copy)) {
+        if (match(op, ti + 1, end, se, copy)) {
           m = copy;
           return true;
         }
@@ -165,23 +164,17 @@ class Statement {
       return false;
     }
     if (si >= se) return false;
-    Slot slot;
-    bool is_float;
-    if (placeholder_slot(tt, slot, is_float)) {
-      const int r = data_register(t_[si], is_float ? 'F' : 'R');
+    if (kind != kLiteralToken) {
+      const auto slot = static_cast<Slot>(kind & ~kFloatFlag);
+      const int r = data_register(t_[si], (kind & kFloatFlag) ? 'F' : 'R');
       if (r < slot_base(slot) || r >= slot_base(slot) + slot_span(slot)) return false;
       if ((m.bound & (1u << slot)) && slot_get(m.c, slot) != r) return false;
-      Matched copy = m;
-      copy.bound = static_cast<std::uint16_t>(copy.bound | (1u << slot));
-      slot_set(copy.c, slot, r);
-      if (match(tpl, ti + 1, si + 1, se, copy)) {
-        m = copy;
-        return true;
-      }
-      return false;
+      m.bound = static_cast<std::uint16_t>(m.bound | (1u << slot));
+      slot_set(m.c, slot, r);
+      return match(op, ti + 1, si + 1, se, m);
     }
-    if (t_[si].kind == Tok::String || !iequals(t_[si].text, tt)) return false;
-    return match(tpl, ti + 1, si + 1, se, m);
+    if (t_[si].kind == Tok::String || !iequals(t_[si].text, op.tokens[ti])) return false;
+    return match(op, ti + 1, si + 1, se, m);
   }
 
   bool syntax_ok(size_t b, size_t e) const {
@@ -195,26 +188,18 @@ class Statement {
     }
   }
 
-  static size_t template_parts(const ComputeOp& op) {
-    size_t n = 1;
-    int depth = 0;
-    for (const auto& t : op.tokens) {
-      depth += (t == "(") - (t == ")");
-      n += depth == 0 && t == ",";
-    }
-    return n;
-  }
-
   // Tries to match parts [p, p+k) against all compute templates with k parts.
   bool match_compute(size_t p, size_t k, bool shift_imm, Matched& out) const {
     if (p + k > parts_.size()) return false;
     const Range r{parts_[p].b, parts_[p + k - 1].e};
     for (const auto& op : compute_ops()) {
       if ((op.cls == OpClass::ShiftImm) != shift_imm) continue;
-      if (template_parts(op) != k) continue;
+      if (op.parts != k) continue;
+      // Without expression placeholders a template matches only as many tokens as it has.
+      if (op.cls != OpClass::ShiftImm && op.tokens.size() != r.e - r.b) continue;
       Matched m;
       m.op = &op;
-      if (match(op.tokens, 0, r.b, r.e, m)) {
+      if (match(op, 0, r.b, r.e, m)) {
         out = m;
         return true;
       }
