@@ -61,7 +61,7 @@ class Assembler {
     c.lookup = [this](const std::string& name) -> std::optional<Value> {
       auto it = symbols_.find(name);
       if (it == symbols_.end()) return std::nullopt;
-      return Value{it->second.sym.address, 1, false, 0};
+      return Value{it->second.sym.address, 1, false, 0, it->second.sym.space == Space::DM};
     };
     return c;
   }
@@ -221,9 +221,10 @@ class Assembler {
       while (current_->next % n) {
         const std::uint32_t a = reserve(1, d.loc);
         if (final_) {
-          if (current_->mem.code)
+          if (current_->mem.code) {
             image_.code[a] = 0;  // NOP
-          else
+            listing_.push_back({a, 0, 12, d.loc});
+          } else
             put_data(a, 0, d.loc, false);
         }
       }

@@ -56,6 +56,7 @@ class Expr {
 
   static Value apply(const std::string& op, Value a, Value b, const Loc& at) {
     Value r;
+    r.dm_label = a.dm_label || b.dm_label;
     const auto ua = static_cast<std::uint64_t>(a.v), ub = static_cast<std::uint64_t>(b.v);
     if (op == "+") {
       r.v = static_cast<std::int64_t>(ua + ub);

@@ -115,6 +115,11 @@ class Statement {
   // Offset of a PC-relative operand: an address (label) becomes label - PC, a number is the
   // offset itself (so `(PC, 3)` and `(PC, loop_end)` both work as in ADI sources).
   std::int64_t pc_offset(const Value& v) const { return v.reloc ? v.v - ctx_.pc : v.v; }
+  // Branch and loop targets are PM code addresses: a DM data label there is a mistake.
+  void check_target(const Value& v, const Loc& at) const {
+    if (v.dm_label)
+      fail_at(at, "branch target is a DM data address, expected a PM code label or address");
+  }
 
   size_t find_top(size_t b, size_t e, const char* p) const {
     int depth = 0;
@@ -450,6 +455,7 @@ class Statement {
         if (j >= r.e) fail(r.e - 1, "expected ')' closing (PC, offset)");
         f.target = Flow::PcRel;
         f.expr = eval({i + 3, j});
+        check_target(f.expr, t_[i + 3].loc);
         i = j + 1;
       } else if (punct(i, "(", r.e) && is_m_reg(a) && punct(i + 2, ",", r.e)) {
         const int ir = i + 3 < r.e ? register_code(t_[i + 3]) : -1;
@@ -474,6 +480,7 @@ class Statement {
         if (j == i) fail(i, "expected a jump target (label, address, (PC, offset) or (Md, Ic))");
         f.target = Flow::Direct;
         f.expr = eval({i, j});
+        check_target(f.expr, t_[i].loc);
         i = j;
       }
     }
@@ -932,9 +939,13 @@ class Statement {
     std::int64_t off;
     if (punct(i, "(", until) && kw(i + 1, "PC", until) && punct(i + 2, ",", until) &&
         punct(until - 1, ")", until)) {
-      off = pc_offset(eval({i + 3, until - 1}));
+      const Value v = eval({i + 3, until - 1});
+      check_target(v, t_[i + 3].loc);
+      off = pc_offset(v);
     } else {
-      off = eval({i, until}).v - static_cast<std::int64_t>(ctx_.pc);
+      const Value v = eval({i, until});
+      check_target(v, t_[i].loc);
+      off = v.v - static_cast<std::int64_t>(ctx_.pc);
     }
     if (off < -(1 << 23) || off >= (1 << 23))
       fail(i, "loop end out of range: offset does not fit 24 bits");

@@ -17,6 +17,7 @@ struct Value {
   int reloc = 0;          // net count of address labels (1 = an address, 0 = a plain number)
   bool is_float = false;  // a floating-point constant (f), only as a whole operand
   double f = 0;
+  bool dm_label = false;  // a DM data label takes part (not a valid branch target)
 };
 
 struct Context {

@@ -93,6 +93,13 @@ TEST(SharcErrors, JumpTargetOutOfRange) {
   expect_error("DO (PC, 0x800000) UNTIL FOREVER;", "out of range");
 }
 
+TEST(SharcErrors, BranchToDataLabel) {
+  const auto e = error_of(".SEGMENT/DM seg_dmda;\n.VAR v;\n.ENDSEG;\n" + wrap("JUMP v;"));
+  EXPECT_NE(e.cause().find("DM data address"), std::string::npos) << e.what();
+  const auto f = error_of(".SEGMENT/DM seg_dmda;\n.VAR v;\n.ENDSEG;\n" + wrap("DO v UNTIL LCE;"));
+  EXPECT_NE(f.cause().find("DM data address"), std::string::npos) << f.what();
+}
+
 TEST(SharcErrors, DuplicateAndUndefinedLabels) {
   expect_error("a: NOP;\na: NOP;", "duplicate label 'a'", 3);
   expect_error("JUMP nowhere;", "undefined symbol 'nowhere'");
