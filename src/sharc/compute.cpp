@@ -78,8 +78,10 @@ void add_alu(std::vector<ComputeOp>& v) {
       {0xE3, "Fn = CLIP Fx BY Fy"},
   };
   for (const auto& [op, text] : fixed) add(v, OpClass::Alu, op, text);
-  add(v, OpClass::AluDual, 0x70, "Ra = Rx + Ry , Rs = Rx - Ry");
-  add(v, OpClass::AluDual, 0xF0, "Fa = Fx + Fy , Fs = Fx - Fy");
+  // Dual add/subtract is a multifunction operation: bit 22 = 1, op6 0x07 (fixed) / 0x0F (float)
+  // (MAME sharcfe/sharcdrc multifunction decode; sharc.md §3.1 lists it with bit 22 = 0).
+  add(v, OpClass::AluDual, 0x07, "Ra = Rx + Ry , Rs = Rx - Ry");
+  add(v, OpClass::AluDual, 0x0F, "Fa = Fx + Fy , Fs = Fx - Fy");
 }
 
 // Multiplier op8 bits (§3.3): [7:6] kind, [5] Y signed, [4] X signed, [3] fractional,
@@ -176,7 +178,10 @@ void add_multi(std::vector<ComputeOp>& v) {
       add(v, OpClass::Multi, 0x04 + 4 * k + a, std::string(mul[k]) + " , " + alu[a]);
   add(v, OpClass::Multi, 0x18, "Fm = Fxm * Fym , Fa = Fxa + Fya");
   add(v, OpClass::Multi, 0x19, "Fm = Fxm * Fym , Fa = Fxa - Fya");
+  add(v, OpClass::Multi, 0x1A, "Fm = Fxm * Fym , Fa = FLOAT Rxa BY Rya");
+  add(v, OpClass::Multi, 0x1B, "Fm = Fxm * Fym , Ra = FIX Fxa BY Rya");
   add(v, OpClass::Multi, 0x1C, "Fm = Fxm * Fym , Fa = ( Fxa + Fya ) / 2");
+  add(v, OpClass::Multi, 0x1D, "Fm = Fxm * Fym , Fa = ABS Fxa");
   add(v, OpClass::Multi, 0x1E, "Fm = Fxm * Fym , Fa = MAX ( Fxa , Fya )");
   add(v, OpClass::Multi, 0x1F, "Fm = Fxm * Fym , Fa = MIN ( Fxa , Fya )");
   add(v, OpClass::MultiDual, 2, "Rm = Rxm * Rym ( SSFR ) , Ra = Rxa + Rya , Rs = Rxa - Rya");
@@ -347,14 +352,7 @@ Compute decode_compute(std::uint32_t f) {
     c.rn = (f >> 8) & 15;
     c.rx = (f >> 4) & 15;
     c.ry = f & 15;
-    if (cu == 0 && ((op >> 4) == 0x7 || (op >> 4) == 0xF)) {
-      // Dual add/subtract: bits 15..12 hold Rs, 11..8 Ra (§3.1).
-      c.kind = ComputeKind::AluDual;
-      c.opcode = op & 0xF0;
-      c.rs = op & 15;
-      c.ra = c.rn;
-      c.rn = 0;
-    } else if (cu == 0) {
+    if (cu == 0) {
       c.kind = ComputeKind::Alu;
       c.opcode = op;
     } else if (cu == 1) {
@@ -380,7 +378,16 @@ Compute decode_compute(std::uint32_t f) {
       c.rs = (f >> 16) & 15;
     } else {
       const auto op6 = static_cast<std::uint8_t>((f >> 16) & 0x3F);
-      if (op6 <= 1) {
+      if (op6 == 0x07 || op6 == 0x0F) {
+        // Dual add/subtract: Rs at 15..12, Ra at 11..8, Rx at 7..4, Ry at 3..0.
+        c = Compute{};
+        c.kind = ComputeKind::AluDual;
+        c.opcode = op6;
+        c.rs = (f >> 12) & 15;
+        c.ra = (f >> 8) & 15;
+        c.rx = (f >> 4) & 15;
+        c.ry = f & 15;
+      } else if (op6 <= 1) {
         c = Compute{};
         c.kind = ComputeKind::MrTransfer;
         c.mr_to_reg = op6 == 0;
@@ -413,7 +420,7 @@ Compute decode_compute(std::uint32_t f) {
       return invalid(c, "unused compute register field not 0");
   }
   c.is_float = op->tokens[0][0] == 'F' || (cls == OpClass::Alu && (opcode & 0x80)) ||
-               (cls == OpClass::AluDual && opcode == 0xF0) ||
+               (cls == OpClass::AluDual && opcode == 0x0F) ||
                (cls == OpClass::MultiDual && opcode == 3) ||
                (cls == OpClass::Mul && opcode == 0x30);
   return c;
@@ -449,7 +456,7 @@ std::uint32_t encode_compute(const Compute& c) {
       break;
     }
     case ComputeKind::AluDual:
-      f = std::uint32_t{c.opcode} << 12 | reg(c.rs, 0, 16, "Rs") << 12 |
+      f = 1u << 22 | std::uint32_t{c.opcode} << 16 | reg(c.rs, 0, 16, "Rs") << 12 |
           reg(c.ra, 0, 16, "Ra") << 8 | reg(c.rx, 0, 16, "Rx") << 4 | reg(c.ry, 0, 16, "Ry");
       break;
     case ComputeKind::Multi:

@@ -177,8 +177,11 @@ TEST(SharcEncoding, EveryTypeFromTheBitLayouts) {
 // Compute sub-formats, hand-derived from §3.1-§3.4.
 TEST(SharcEncoding, ComputeSubFormats) {
   expect_all({
-      // Dual add/sub: bits 19..16 = 0111, Rs=3 at 15..12, Ra=0 at 11..8, Rx=1, Ry=2.
-      {"R0 = R1 + R2, R3 = R1 - R2;", 0x013E00073012, 0},
+      // Dual add/sub: a multifunction op (bit 22 = 1, bits 21..16 = 000111; float 001111),
+      // Rs=3 at 15..12, Ra=0 at 11..8, Rx=1, Ry=2. Layout from MAME's multifunction decode
+      // [MAME-ops]; sharc.md §3.1 shows bit 22 = 0 for this row, which MAME contradicts.
+      {"R0 = R1 + R2, R3 = R1 - R2;", 0x013E00473012, 0},
+      {"F0 = F1 + F2, F3 = F1 - F2;", 0x013E004F3012, 0},
       // Float add: op 0x81.
       {"F0 = F1 + F2;", 0x013E00081012, 0},
       // Multiplier MRF + R2*R3 (SSF) to MRF: 10 1 1 1 1 0 0 = 0xBC.
@@ -197,5 +200,10 @@ TEST(SharcEncoding, ComputeSubFormats) {
       {"R0 = R1 * R5 (SSFR), R8 = R9 + R13;", 0x013E00440855, 0},
       // Multifunction with dual add/sub (fixed): bits 21..20 = 10, Rs=R2 at 19..16.
       {"R0 = R1 * R5 (SSFR), R8 = R9 + R13, R2 = R9 - R13;", 0x013E00620855, 0},
+      // Float multifunction FLOAT/FIX/ABS (op6 0x1A/0x1B/0x1D): Fm=F0, Fa=F8, F1, F5, R9, R13.
+      {"F0 = F1 * F5, F8 = FLOAT R9 BY R13;", 0x013E005A0855, 0},
+      {"F0 = F1 * F5, R8 = FIX F9 BY R13;", 0x013E005B0855, 0},
+      // ABS uses no Rya: its field is 0 (R12).
+      {"F0 = F1 * F5, F8 = ABS F9;", 0x013E005D0854, 0},
   });
 }
