@@ -183,7 +183,7 @@ std::string check(const Decoded& instruction);
 enum class ComputeKind : std::uint8_t {
   None,        // field 0
   Alu,         // single-function ALU (fixed or float)
-  AluDual,     // Ra = Rx + Ry, Rs = Rx - Ry (fixed, or float when is_float)
+  AluDual,     // Ra = Rx + Ry, Rs = Rx - Ry (float when is_float): bit 22 = 1, op6 0x07/0x0F
   Mul,         // single-function multiplier
   Shift,       // shifter with register operands
   Multi,       // multifunction multiply + ALU (op6 in bits 21..16)
@@ -194,8 +194,10 @@ enum class ComputeKind : std::uint8_t {
 
 struct Compute {
   ComputeKind kind = ComputeKind::None;
-  std::uint8_t opcode = 0;  // op8 (Alu/Mul/Shift: bits 19..12), op6 (Multi: bits 21..16)
-  bool is_float = false;    // floating-point operation
+  // op8 (Alu/Mul/Shift: bits 19..12); op6 (Multi, AluDual: bits 21..16, AluDual 0x07 fixed /
+  // 0x0F float); bits 21..20 (MultiDual: 2 fixed / 3 float); T*16 + mreg (MrTransfer).
+  std::uint8_t opcode = 0;
+  bool is_float = false;                            // floating-point operation
   std::uint8_t rn = 0, rx = 0, ry = 0;              // single function (register numbers 0..15)
   std::uint8_t ra = 0, rs = 0, rm = 0;              // dual / multifunction results
   std::uint8_t rxm = 0, rym = 0, rxa = 0, rya = 0;  // multifunction operands, full numbers
