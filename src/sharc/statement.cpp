@@ -291,6 +291,11 @@ class Statement {
     const size_t comma = find_top(i, close, ",");
     if (i == close) fail(i, "expected an address in DM(...)/PM(...)");
     if (comma == close) {
+      for (size_t k = i; k < close; ++k)
+        if (register_code(t_[k]) >= 0)
+          fail(k,
+               "expected (Ia, Mb), (Mb, Ia), (Ia, offset), (offset, Ia) or (address) in the memory "
+               "operand");
       m.mode = MemRef::Direct;
       m.imm = eval({i, close});
     } else {
@@ -585,6 +590,9 @@ class Statement {
       single("DO UNTIL");
       return build_do(p0, nullptr);
     }
+    if (is_ident(lead, "LCNTR") && parts_.size() > 2 && kw(parts_[1].b, "DO", parts_[1].e))
+      fail(parts_[2].b,
+           "illegal parallel combination: LCNTR = ..., DO ... UNTIL LCE takes no other operation");
     if (is_ident(lead, "LCNTR") && parts_.size() == 2 && kw(parts_[1].b, "DO", parts_[1].e)) {
       no_cond("LCNTR = ..., DO");
       return build_do(parts_[1], &p0);
