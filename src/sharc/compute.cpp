@@ -222,9 +222,14 @@ const std::vector<ComputeOp>& compute_ops() {
 }
 
 const ComputeOp* find_op(OpClass cls, std::uint8_t opcode) {
-  for (const auto& op : compute_ops())
-    if (op.cls == cls && op.opcode == opcode) return &op;
-  return nullptr;
+  // Direct index (class, opcode) -> operation; the ISS decodes through this on every word.
+  constexpr int kClasses = 8;
+  static const std::vector<const ComputeOp*> index = [] {
+    std::vector<const ComputeOp*> v(kClasses * 256, nullptr);
+    for (const auto& op : compute_ops()) v[static_cast<size_t>(op.cls) * 256 + op.opcode] = &op;
+    return v;
+  }();
+  return index[static_cast<size_t>(cls) * 256 + opcode];
 }
 
 int slot_get(const Compute& c, Slot s) {

@@ -455,10 +455,25 @@ std::string check(const Decoded& d) {
   return "no instruction form";
 }
 
+// Candidate forms per top byte (bits 47..40): decode tests only the forms that can match.
+static const std::vector<std::vector<const FormInfo*>>& candidates() {
+  static const std::vector<std::vector<const FormInfo*>> table = [] {
+    std::vector<std::vector<const FormInfo*>> t(256);
+    for (std::uint64_t top = 0; top < 256; ++top)
+      for (const auto& f : forms()) {
+        const std::uint64_t m = f.mask >> 40, v = f.match >> 40;
+        if ((top & m) == v) t[top].push_back(&f);
+      }
+    return t;
+  }();
+  return table;
+}
+
 Decoded decode(std::uint64_t word) {
   word &= kWordMask;
   Decoded d;
-  for (const auto& f : forms()) {
+  for (const FormInfo* fp : candidates()[word >> 40]) {
+    const FormInfo& f = *fp;
     if ((word & f.mask) != f.match) continue;
     d.form = f.form;
     d.type = f.type;
