@@ -30,7 +30,7 @@ void add(std::vector<ComputeOp>& ops, OpClass cls, int opcode, const std::string
   for (const auto& t : op.tokens) {
     Slot s;
     bool f;
-    if (placeholder_slot(t, s, f)) {
+    if (operand_slot(t, s, f)) {
       op.slots_used |= static_cast<std::uint16_t>(1u << s);
       op.kind.push_back(static_cast<std::uint8_t>(s | (f ? kFloatFlag : 0)));
     } else {
@@ -196,7 +196,7 @@ void add_multi(std::vector<ComputeOp>& v) {
 
 }  // namespace
 
-bool placeholder_slot(const std::string& t, Slot& slot, bool& is_float) {
+bool operand_slot(const std::string& t, Slot& slot, bool& is_float) {
   if (t.size() < 2 || (t[0] != 'R' && t[0] != 'F')) return false;
   static const char* names[SlotCount] = {"n", "x", "y", "a", "s", "m", "k", "xm", "ym", "xa", "ya"};
   const std::string rest = t.substr(1);

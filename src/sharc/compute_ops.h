@@ -4,8 +4,8 @@
 // decode_compute() accepts exactly the opcodes listed here.
 //
 // Template tokens are separated by single spaces. A token "R<slot>" or "F<slot>" with a
-// lower-case slot name (n x y a s m k xm ym xa ya) is a register placeholder (R = fixed-point
-// name, F = floating-point name of the same register); "#" is an expression placeholder
+// lower-case slot name (n x y a s m k xm ym xa ya) is a register operand slot (R = fixed-point
+// name, F = floating-point name of the same register); "#" is an expression operand
 // (type 6 shift count, bit position or field length). Every other token is literal.
 #pragma once
 
@@ -48,8 +48,8 @@ struct ComputeOp {
   std::uint8_t opcode;  // op8, op6, 2/3 (MultiDual), T*16+mreg (MrTransfer)
   std::vector<std::string> tokens;
   std::uint16_t slots_used = 0;  // bit per Slot
-  // Per token, precomputed: kExprToken ('#'), kLiteralToken, or the Slot of a placeholder
-  // (+ kFloatFlag for an F placeholder); and the number of comma-separated parts.
+  // Per token, precomputed: kExprToken ('#'), kLiteralToken, or the Slot of a register operand
+  // (+ kFloatFlag for an F operand); and the number of comma-separated parts.
   std::vector<std::uint8_t> kind;
   std::uint8_t parts = 1;
 };
@@ -61,8 +61,8 @@ constexpr std::uint8_t kFloatFlag = 0x80;
 const std::vector<ComputeOp>& compute_ops();
 const ComputeOp* find_op(OpClass cls, std::uint8_t opcode);
 
-// Placeholder parsing: returns true and the slot / float flag when `token` is a placeholder.
-bool placeholder_slot(const std::string& token, Slot& slot, bool& is_float);
+// Operand parsing: returns true and the slot / float flag when `token` is a register operand.
+bool operand_slot(const std::string& token, Slot& slot, bool& is_float);
 
 // First register and count of registers a slot may hold (multifunction operands are limited
 // to R0-3, R4-7, R8-11, R12-15).

@@ -40,7 +40,7 @@ std::string render(const ComputeOp& op, const Compute& c, const std::vector<std:
   for (const auto& t : op.tokens) {
     Slot s;
     bool f;
-    if (placeholder_slot(t, s, f))
+    if (operand_slot(t, s, f))
       out.push_back(reg(f ? 'F' : 'R', slot_get(c, s)));
     else if (t == "#")
       out.push_back(e < exprs.size() ? exprs[e++] : "0");

@@ -200,7 +200,7 @@ class Statement {
     for (const auto& op : compute_ops()) {
       if ((op.cls == OpClass::ShiftImm) != shift_imm) continue;
       if (op.parts != k) continue;
-      // Without expression placeholders a template matches only as many tokens as it has.
+      // Without expression operands a template matches only as many tokens as it has.
       if (op.cls != OpClass::ShiftImm && op.tokens.size() != r.e - r.b) continue;
       Matched m;
       m.op = &op;
