@@ -71,6 +71,9 @@ std::vector<Token> tokenize(const std::vector<SourceLine>& lines) {
         ++k;
         continue;
       }
+      // `!` starts a comment to the end of the line for the assembler itself too (a21000),
+      // which matters for text that came out of a macro body.
+      if (c == '!') break;
       Token t;
       t.loc = Loc{sl.file, sl.line, static_cast<int>(k) + 1};
       const size_t start = k;

@@ -96,7 +96,7 @@ class Preprocessor {
         } else if (!active()) {
           continue;
         } else if (dir == "define") {
-          define(strip_line_comment(arg, false), file, line_no);
+          define(strip_line_comment(arg, true), file, line_no);
         } else if (dir == "undef") {
           macros_.erase(first_ident(arg));
         } else if (dir == "include") {
@@ -131,11 +131,12 @@ class Preprocessor {
     return (k > 0 && ident_start(s[0])) ? s.substr(0, k) : std::string();
   }
 
-  // Removes /* ... */ comments, keeping line structure and columns (comment text -> spaces).
+  // Removes /* ... */ comments and the a21000's { ... } comment blocks (sharc.md §10.1),
+  // keeping line structure and columns (comment text -> spaces).
   static std::vector<std::string> strip_block_comments(const std::string& text,
                                                        const std::string& file) {
     std::vector<std::string> lines(1);
-    bool in_comment = false;
+    char in_comment = 0;  // 0, '*' (C comment) or '}' (brace block)
     int start_line = 0, start_col = 0;
     for (size_t k = 0; k < text.size(); ++k) {
       const char c = text[k];
@@ -144,9 +145,9 @@ class Preprocessor {
         continue;
       }
       if (c == '\r') continue;
-      if (in_comment) {
+      if (in_comment == '*') {
         if (c == '*' && k + 1 < text.size() && text[k + 1] == '/') {
-          in_comment = false;
+          in_comment = 0;
           lines.back() += "  ";
           ++k;
         } else {
@@ -154,22 +155,31 @@ class Preprocessor {
         }
         continue;
       }
-      if (c == '/' && k + 1 < text.size() && text[k + 1] == '*') {
-        in_comment = true;
+      if (in_comment == '}') {
+        if (c == '}') in_comment = 0;
+        lines.back() += ' ';
+        continue;
+      }
+      if ((c == '/' && k + 1 < text.size() && text[k + 1] == '*') || c == '{') {
+        in_comment = c == '{' ? '}' : '*';
         start_line = static_cast<int>(lines.size());
         start_col = static_cast<int>(lines.back().size()) + 1;
-        lines.back() += "  ";
-        ++k;
+        lines.back() += c == '{' ? " " : "  ";
+        if (c == '/') ++k;
         continue;
       }
       lines.back() += c;
     }
-    if (in_comment) throw InputError(file, start_line, start_col, "unterminated /* comment");
+    if (in_comment)
+      throw InputError(file, start_line, start_col,
+                       in_comment == '*' ? "unterminated /* comment" : "unterminated { comment");
     if (lines.back().empty()) lines.pop_back();
     return lines;
   }
 
   // `!` (ADI) and `//` (extension: ADI rejects it, so it never changes ADI source) comments.
+  // `!` is also a comment on #define lines (assembler expressions have no `!` operator); only
+  // #if/#elif keep it as the C negation.
   static std::string strip_line_comment(const std::string& s, bool bang) {
     bool in_string = false;
     for (size_t k = 0; k < s.size(); ++k) {

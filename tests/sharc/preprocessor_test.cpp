@@ -44,6 +44,15 @@ TEST(SharcPreprocessor, DefinesConditionalsAndFunctionMacros) {
   EXPECT_NE(out.listing.find("<input>:18  ADD(R1, R2);"), std::string::npos) << out.listing;
 }
 
+TEST(SharcPreprocessor, A21000CommentForms) {
+  const auto out = sh::assemble(
+      ".SEGMENT/PM seg_pmco;\n{ an a21000\n comment block }R0 = 1;\n"
+      "#define ONE 1 ! trailing comment in a macro body\nR1 = ONE;\n.ENDSEG;\n");
+  ASSERT_EQ(out.image.code.size(), 2u);
+  EXPECT_EQ(out.image.code.at(0x20080), 0x0F0000000001u);
+  EXPECT_EQ(out.image.code.at(0x20081), 0x0F0100000001u);
+}
+
 TEST(SharcPreprocessor, IncludeWithSearchPath) {
   const std::string dir = ::testing::TempDir();
   { std::ofstream(dir + "/sharc_inc_test.h") << "#define LIMIT 100\n"; }
