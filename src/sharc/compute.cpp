@@ -25,11 +25,19 @@ std::vector<std::string> split(const std::string& text) {
 }
 
 void add(std::vector<ComputeOp>& ops, OpClass cls, int opcode, const std::string& text) {
-  ComputeOp op{cls, static_cast<std::uint8_t>(opcode), split(text), 0};
+  ComputeOp op{cls, static_cast<std::uint8_t>(opcode), split(text), 0, {}, 1};
+  int depth = 0;
   for (const auto& t : op.tokens) {
     Slot s;
     bool f;
-    if (placeholder_slot(t, s, f)) op.slots_used |= static_cast<std::uint16_t>(1u << s);
+    if (operand_slot(t, s, f)) {
+      op.slots_used |= static_cast<std::uint16_t>(1u << s);
+      op.kind.push_back(static_cast<std::uint8_t>(s | (f ? kFloatFlag : 0)));
+    } else {
+      op.kind.push_back(t == "#" ? kExprToken : kLiteralToken);
+    }
+    depth += (t == "(") - (t == ")");
+    if (depth == 0 && t == ",") ++op.parts;
   }
   ops.push_back(std::move(op));
 }
@@ -70,8 +78,10 @@ void add_alu(std::vector<ComputeOp>& v) {
       {0xE3, "Fn = CLIP Fx BY Fy"},
   };
   for (const auto& [op, text] : fixed) add(v, OpClass::Alu, op, text);
-  add(v, OpClass::AluDual, 0x70, "Ra = Rx + Ry , Rs = Rx - Ry");
-  add(v, OpClass::AluDual, 0xF0, "Fa = Fx + Fy , Fs = Fx - Fy");
+  // Dual add/subtract is a multifunction operation: bit 22 = 1, op6 0x07 (fixed) / 0x0F (float)
+  // (MAME sharcfe/sharcdrc multifunction decode; sharc.md §3.1 lists it with bit 22 = 0).
+  add(v, OpClass::AluDual, 0x07, "Ra = Rx + Ry , Rs = Rx - Ry");
+  add(v, OpClass::AluDual, 0x0F, "Fa = Fx + Fy , Fs = Fx - Fy");
 }
 
 // Multiplier op8 bits (§3.3): [7:6] kind, [5] Y signed, [4] X signed, [3] fractional,
@@ -168,7 +178,10 @@ void add_multi(std::vector<ComputeOp>& v) {
       add(v, OpClass::Multi, 0x04 + 4 * k + a, std::string(mul[k]) + " , " + alu[a]);
   add(v, OpClass::Multi, 0x18, "Fm = Fxm * Fym , Fa = Fxa + Fya");
   add(v, OpClass::Multi, 0x19, "Fm = Fxm * Fym , Fa = Fxa - Fya");
+  add(v, OpClass::Multi, 0x1A, "Fm = Fxm * Fym , Fa = FLOAT Rxa BY Rya");
+  add(v, OpClass::Multi, 0x1B, "Fm = Fxm * Fym , Ra = FIX Fxa BY Rya");
   add(v, OpClass::Multi, 0x1C, "Fm = Fxm * Fym , Fa = ( Fxa + Fya ) / 2");
+  add(v, OpClass::Multi, 0x1D, "Fm = Fxm * Fym , Fa = ABS Fxa");
   add(v, OpClass::Multi, 0x1E, "Fm = Fxm * Fym , Fa = MAX ( Fxa , Fya )");
   add(v, OpClass::Multi, 0x1F, "Fm = Fxm * Fym , Fa = MIN ( Fxa , Fya )");
   add(v, OpClass::MultiDual, 2, "Rm = Rxm * Rym ( SSFR ) , Ra = Rxa + Rya , Rs = Rxa - Rya");
@@ -183,7 +196,7 @@ void add_multi(std::vector<ComputeOp>& v) {
 
 }  // namespace
 
-bool placeholder_slot(const std::string& t, Slot& slot, bool& is_float) {
+bool operand_slot(const std::string& t, Slot& slot, bool& is_float) {
   if (t.size() < 2 || (t[0] != 'R' && t[0] != 'F')) return false;
   static const char* names[SlotCount] = {"n", "x", "y", "a", "s", "m", "k", "xm", "ym", "xa", "ya"};
   const std::string rest = t.substr(1);
@@ -209,9 +222,14 @@ const std::vector<ComputeOp>& compute_ops() {
 }
 
 const ComputeOp* find_op(OpClass cls, std::uint8_t opcode) {
-  for (const auto& op : compute_ops())
-    if (op.cls == cls && op.opcode == opcode) return &op;
-  return nullptr;
+  // Direct index (class, opcode) -> operation; the ISS decodes through this on every word.
+  constexpr int kClasses = 8;
+  static const std::vector<const ComputeOp*> index = [] {
+    std::vector<const ComputeOp*> v(kClasses * 256, nullptr);
+    for (const auto& op : compute_ops()) v[static_cast<size_t>(op.cls) * 256 + op.opcode] = &op;
+    return v;
+  }();
+  return index[static_cast<size_t>(cls) * 256 + opcode];
 }
 
 int slot_get(const Compute& c, Slot s) {
@@ -339,14 +357,7 @@ Compute decode_compute(std::uint32_t f) {
     c.rn = (f >> 8) & 15;
     c.rx = (f >> 4) & 15;
     c.ry = f & 15;
-    if (cu == 0 && ((op >> 4) == 0x7 || (op >> 4) == 0xF)) {
-      // Dual add/subtract: bits 15..12 hold Rs, 11..8 Ra (§3.1).
-      c.kind = ComputeKind::AluDual;
-      c.opcode = op & 0xF0;
-      c.rs = op & 15;
-      c.ra = c.rn;
-      c.rn = 0;
-    } else if (cu == 0) {
+    if (cu == 0) {
       c.kind = ComputeKind::Alu;
       c.opcode = op;
     } else if (cu == 1) {
@@ -372,7 +383,16 @@ Compute decode_compute(std::uint32_t f) {
       c.rs = (f >> 16) & 15;
     } else {
       const auto op6 = static_cast<std::uint8_t>((f >> 16) & 0x3F);
-      if (op6 <= 1) {
+      if (op6 == 0x07 || op6 == 0x0F) {
+        // Dual add/subtract: Rs at 15..12, Ra at 11..8, Rx at 7..4, Ry at 3..0.
+        c = Compute{};
+        c.kind = ComputeKind::AluDual;
+        c.opcode = op6;
+        c.rs = (f >> 12) & 15;
+        c.ra = (f >> 8) & 15;
+        c.rx = (f >> 4) & 15;
+        c.ry = f & 15;
+      } else if (op6 <= 1) {
         c = Compute{};
         c.kind = ComputeKind::MrTransfer;
         c.mr_to_reg = op6 == 0;
@@ -405,9 +425,20 @@ Compute decode_compute(std::uint32_t f) {
       return invalid(c, "unused compute register field not 0");
   }
   c.is_float = op->tokens[0][0] == 'F' || (cls == OpClass::Alu && (opcode & 0x80)) ||
-               (cls == OpClass::AluDual && opcode == 0xF0) ||
+               (cls == OpClass::AluDual && opcode == 0x0F) ||
                (cls == OpClass::MultiDual && opcode == 3) ||
                (cls == OpClass::Mul && opcode == 0x30);
+  return c;
+}
+
+Compute shift_immediate_compute(const Decoded& d) {
+  Compute c;
+  if (d.form != Form::Type6Shift && d.form != Form::Type6ShiftMove)
+    return invalid(c, "not a type 6 instruction");
+  c.kind = ComputeKind::Shift;
+  c.opcode = static_cast<std::uint8_t>(d.shiftop << 2);
+  c.rn = d.rn;
+  c.rx = d.rx;
   return c;
 }
 
@@ -430,7 +461,7 @@ std::uint32_t encode_compute(const Compute& c) {
       break;
     }
     case ComputeKind::AluDual:
-      f = std::uint32_t{c.opcode} << 12 | reg(c.rs, 0, 16, "Rs") << 12 |
+      f = 1u << 22 | std::uint32_t{c.opcode} << 16 | reg(c.rs, 0, 16, "Rs") << 12 |
           reg(c.ra, 0, 16, "Ra") << 8 | reg(c.rx, 0, 16, "Rx") << 4 | reg(c.ry, 0, 16, "Ry");
       break;
     case ComputeKind::Multi:

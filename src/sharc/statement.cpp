@@ -115,6 +115,11 @@ class Statement {
   // Offset of a PC-relative operand: an address (label) becomes label - PC, a number is the
   // offset itself (so `(PC, 3)` and `(PC, loop_end)` both work as in ADI sources).
   std::int64_t pc_offset(const Value& v) const { return v.reloc ? v.v - ctx_.pc : v.v; }
+  // Branch and loop targets are PM code addresses: a DM data label there is a mistake.
+  void check_target(const Value& v, const Loc& at) const {
+    if (v.dm_label)
+      fail_at(at, "branch target is a DM data address, expected a PM code label or address");
+  }
 
   size_t find_top(size_t b, size_t e, const char* p) const {
     int depth = 0;
@@ -148,16 +153,15 @@ class Statement {
   }
 
   // ---- compute templates ------------------------------------------------------------------
-  bool match(const std::vector<std::string>& tpl, size_t ti, size_t si, size_t se,
-             Matched& m) const {
-    if (ti == tpl.size()) return si == se;
-    const std::string& tt = tpl[ti];
-    if (tt == "#") {
+  bool match(const ComputeOp& op, size_t ti, size_t si, size_t se, Matched& m) const {
+    if (ti == op.tokens.size()) return si == se;
+    const std::uint8_t kind = op.kind[ti];
+    if (kind == kExprToken) {
       for (size_t end = si + 1; end <= se; ++end) {
         if (!syntax_ok(si, end)) continue;
         Matched copy = m;
         copy.exprs.push_back({si, end});
-        if (match(tpl, ti + 1, end, se, copy)) {
+        if (match(op, ti + 1, end, se, copy)) {
           m = copy;
           return true;
         }
@@ -165,23 +169,17 @@ class Statement {
       return false;
     }
     if (si >= se) return false;
-    Slot slot;
-    bool is_float;
-    if (placeholder_slot(tt, slot, is_float)) {
-      const int r = data_register(t_[si], is_float ? 'F' : 'R');
+    if (kind != kLiteralToken) {
+      const auto slot = static_cast<Slot>(kind & ~kFloatFlag);
+      const int r = data_register(t_[si], (kind & kFloatFlag) ? 'F' : 'R');
       if (r < slot_base(slot) || r >= slot_base(slot) + slot_span(slot)) return false;
       if ((m.bound & (1u << slot)) && slot_get(m.c, slot) != r) return false;
-      Matched copy = m;
-      copy.bound = static_cast<std::uint16_t>(copy.bound | (1u << slot));
-      slot_set(copy.c, slot, r);
-      if (match(tpl, ti + 1, si + 1, se, copy)) {
-        m = copy;
-        return true;
-      }
-      return false;
+      m.bound = static_cast<std::uint16_t>(m.bound | (1u << slot));
+      slot_set(m.c, slot, r);
+      return match(op, ti + 1, si + 1, se, m);
     }
-    if (t_[si].kind == Tok::String || !iequals(t_[si].text, tt)) return false;
-    return match(tpl, ti + 1, si + 1, se, m);
+    if (t_[si].kind == Tok::String || !iequals(t_[si].text, op.tokens[ti])) return false;
+    return match(op, ti + 1, si + 1, se, m);
   }
 
   bool syntax_ok(size_t b, size_t e) const {
@@ -195,26 +193,18 @@ class Statement {
     }
   }
 
-  static size_t template_parts(const ComputeOp& op) {
-    size_t n = 1;
-    int depth = 0;
-    for (const auto& t : op.tokens) {
-      depth += (t == "(") - (t == ")");
-      n += depth == 0 && t == ",";
-    }
-    return n;
-  }
-
   // Tries to match parts [p, p+k) against all compute templates with k parts.
   bool match_compute(size_t p, size_t k, bool shift_imm, Matched& out) const {
     if (p + k > parts_.size()) return false;
     const Range r{parts_[p].b, parts_[p + k - 1].e};
     for (const auto& op : compute_ops()) {
       if ((op.cls == OpClass::ShiftImm) != shift_imm) continue;
-      if (template_parts(op) != k) continue;
+      if (op.parts != k) continue;
+      // Without expression operands a template matches only as many tokens as it has.
+      if (op.cls != OpClass::ShiftImm && op.tokens.size() != r.e - r.b) continue;
       Matched m;
       m.op = &op;
-      if (match(op.tokens, 0, r.b, r.e, m)) {
+      if (match(op, 0, r.b, r.e, m)) {
         out = m;
         return true;
       }
@@ -301,6 +291,11 @@ class Statement {
     const size_t comma = find_top(i, close, ",");
     if (i == close) fail(i, "expected an address in DM(...)/PM(...)");
     if (comma == close) {
+      for (size_t k = i; k < close; ++k)
+        if (register_code(t_[k]) >= 0)
+          fail(k,
+               "expected (Ia, Mb), (Mb, Ia), (Ia, offset), (offset, Ia) or (address) in the memory "
+               "operand");
       m.mode = MemRef::Direct;
       m.imm = eval({i, close});
     } else {
@@ -465,6 +460,7 @@ class Statement {
         if (j >= r.e) fail(r.e - 1, "expected ')' closing (PC, offset)");
         f.target = Flow::PcRel;
         f.expr = eval({i + 3, j});
+        check_target(f.expr, t_[i + 3].loc);
         i = j + 1;
       } else if (punct(i, "(", r.e) && is_m_reg(a) && punct(i + 2, ",", r.e)) {
         const int ir = i + 3 < r.e ? register_code(t_[i + 3]) : -1;
@@ -489,6 +485,7 @@ class Statement {
         if (j == i) fail(i, "expected a jump target (label, address, (PC, offset) or (Md, Ic))");
         f.target = Flow::Direct;
         f.expr = eval({i, j});
+        check_target(f.expr, t_[i].loc);
         i = j;
       }
     }
@@ -593,6 +590,9 @@ class Statement {
       single("DO UNTIL");
       return build_do(p0, nullptr);
     }
+    if (is_ident(lead, "LCNTR") && parts_.size() > 2 && kw(parts_[1].b, "DO", parts_[1].e))
+      fail(parts_[2].b,
+           "illegal parallel combination: LCNTR = ..., DO ... UNTIL LCE takes no other operation");
     if (is_ident(lead, "LCNTR") && parts_.size() == 2 && kw(parts_[1].b, "DO", parts_[1].e)) {
       no_cond("LCNTR = ..., DO");
       return build_do(parts_[1], &p0);
@@ -947,9 +947,13 @@ class Statement {
     std::int64_t off;
     if (punct(i, "(", until) && kw(i + 1, "PC", until) && punct(i + 2, ",", until) &&
         punct(until - 1, ")", until)) {
-      off = pc_offset(eval({i + 3, until - 1}));
+      const Value v = eval({i + 3, until - 1});
+      check_target(v, t_[i + 3].loc);
+      off = pc_offset(v);
     } else {
-      off = eval({i, until}).v - static_cast<std::int64_t>(ctx_.pc);
+      const Value v = eval({i, until});
+      check_target(v, t_[i].loc);
+      off = v.v - static_cast<std::int64_t>(ctx_.pc);
     }
     if (off < -(1 << 23) || off >= (1 << 23))
       fail(i, "loop end out of range: offset does not fit 24 bits");
