@@ -1,6 +1,7 @@
 // bdda rtl: the FPGA variant (rtl/, verilated) on a program, checked against the golden model.
 #include <iostream>
 #include <memory>
+#include <string>
 
 #include "bdda/golden/analysis.h"
 #include "bdda/golden/methods.h"
@@ -8,8 +9,25 @@
 #include "bdda/rtl/harness.h"
 #include "command.h"
 #include "motion_options.h"
+#include "paper_paths.h"
 
 namespace {
+
+// The RTL column of `bdda paper`.
+bdda::Trace paper_column(const bdda::Program& program, std::int32_t feed, int taps,
+                         std::string* notes) {
+  bdda::rtl::Options options;
+  options.feed = feed;
+  options.taps = taps;
+  auto rtl = bdda::rtl::run_program(program, options);
+  if (notes)
+    *notes = std::to_string(rtl.clock_cycles) + " clocks at " +
+             std::to_string(rtl.clocks_per_tick) + " per tick; underruns " +
+             std::to_string(rtl.underruns) + ", rejected blocks " +
+             std::to_string(rtl.rejected_blocks);
+  return rtl.trace;
+}
+bdda::cli::PaperPath paper_path({"RTL (Verilator)", paper_column});
 
 struct RtlArgs {
   bdda::cli::MotionOptions motion;
