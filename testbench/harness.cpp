@@ -27,7 +27,7 @@ class Bench {
  public:
   explicit Bench(const std::string& fst_path) : context_(new VerilatedContext) {
     context_->traceEverOn(!fst_path.empty());
-    top_ = std::make_unique<Vbdda_top>(context_.get(), "bdda_top");
+    top_ = std::make_unique<Vbdda_top>(context_.get(), "TOP");
     if (!fst_path.empty()) {
       fst_ = std::make_unique<VerilatedFstC>();
       top_->trace(fst_.get(), 99);
