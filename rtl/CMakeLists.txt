@@ -15,7 +15,8 @@ find_program(BDDA_VERILATOR verilator)
 find_program(BDDA_YOSYS yosys)
 find_program(BDDA_NEXTPNR nextpnr-ice40)
 
-set(BDDA_FPGA_SOURCES ${BDDA_RTL_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/fpga/bdda_fpga_top.v)
+set(BDDA_FPGA_SOURCES ${BDDA_RTL_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/fpga/bdda_fpga_top.v
+    CACHE INTERNAL "Verilog sources of the synthesis top")
 
 if(BDDA_VERILATOR)
   # verilator -Wall must be clean for the core (with the defaults and with the harness's

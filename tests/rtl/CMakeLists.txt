@@ -17,3 +17,12 @@ add_test(NAME rtl.cli
          COMMAND ${CMAKE_COMMAND} -DBDDA=$<TARGET_FILE:bdda> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_rtl.cmake)
 set_tests_properties(rtl.cli PROPERTIES LABELS rtl)
+
+if(BDDA_IVERILOG AND BDDA_VVP)
+  add_test(NAME rtl.icarus_fpga_top
+           COMMAND ${CMAKE_COMMAND} -DIVERILOG=${BDDA_IVERILOG} -DVVP=${BDDA_VVP}
+                   "-DSOURCES=${PROJECT_SOURCE_DIR}/testbench/tb_fpga_top.v;${BDDA_FPGA_SOURCES}"
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/icarus_fpga_top
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/icarus_fpga_top.cmake)
+  set_tests_properties(rtl.icarus_fpga_top PROPERTIES LABELS rtl)
+endif()
