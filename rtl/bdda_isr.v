@@ -140,6 +140,7 @@ module bdda_isr #(
       tick_overruns    <= 32'd0;
       stream_overflows <= 32'd0;
       tick_count       <= 32'd0;
+      overflow_counted <= 1'b0;
       r_raw            <= 32'd0;
       r                <= 32'd0;
       sum              <= 24'd0;

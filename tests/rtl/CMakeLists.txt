@@ -14,7 +14,8 @@ if(BDDA_IVERILOG AND BDDA_VVP)
 endif()
 
 add_test(NAME rtl.cli
-         COMMAND ${CMAKE_COMMAND} -DBDDA=$<TARGET_FILE:bdda> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli
+         COMMAND ${CMAKE_COMMAND} -DBDDA=$<TARGET_FILE:bdda> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_rtl.cmake)
 set_tests_properties(rtl.cli PROPERTIES LABELS rtl)
 

@@ -1,6 +1,6 @@
 # `bdda rtl` end to end: the paper case's trace file has the contract's sha256 (§4), the summary
 # says it matches the golden model, --fst writes waves, and bad options fail with an error.
-# Run as: cmake -DBDDA=<bdda executable> -DWORK=<scratch dir> -P cli_rtl.cmake
+# Run as: cmake -DBDDA=<bdda> -DSOURCE_DIR=<repository> -DWORK=<scratch dir> -P cli_rtl.cmake
 file(MAKE_DIRECTORY ${WORK})
 
 execute_process(COMMAND ${BDDA} rtl --case paper --trace ${WORK}/paper.csv
@@ -32,6 +32,16 @@ execute_process(COMMAND ${BDDA} rtl ${WORK}/square.nc --taps 4 --fst ${WORK}/squ
 file(SIZE ${WORK}/square.fst fst_size)
 if(NOT rc EQUAL 0 OR fst_size LESS 1000)
   message(FATAL_ERROR "bdda rtl FILE --fst failed (${rc}, ${fst_size} bytes): ${err}")
+endif()
+
+# The project's mixed example (G01 lines, NURBS arcs with short blocks, Z moves): equal.
+execute_process(COMMAND ${BDDA} rtl ${SOURCE_DIR}/examples/mixed.nc --trace ${WORK}/mixed.csv
+                        --summary ${WORK}/mixed.json
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+file(READ ${WORK}/mixed.json mixed)
+string(JSON mixed_match GET "${mixed}" match)
+if(NOT rc EQUAL 0 OR NOT mixed_match STREQUAL "ON")
+  message(FATAL_ERROR "bdda rtl examples/mixed.nc: ${rc} ${err}")
 endif()
 
 execute_process(COMMAND ${BDDA} rtl --case paper --taps 3 --trace ${WORK}/bad.csv
