@@ -12,7 +12,7 @@ verilate(bdda_rtl_model TRACE_FST
   TOP_MODULE bdda_top
   DIRECTORY ${BDDA_RTL_VDIR}
   SOURCES ${BDDA_RTL_SOURCES}
-  VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast --timescale 1ns/1ns
+  VERILATOR_ARGS -Wall -O3 --x-assign unique --x-initial unique --timescale 1ns/1ns
                  -GCLOCKS_PER_TICK=0 -GRING_LOG2=13 -GMAX_TAPS_LOG2=8)
 set_target_properties(bdda_rtl_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

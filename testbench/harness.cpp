@@ -25,7 +25,11 @@ constexpr std::uint64_t kHalfPeriodNs = 10;
 
 class Bench {
  public:
-  explicit Bench(const std::string& fst_path) : context_(new VerilatedContext) {
+  Bench(const std::string& fst_path, std::uint32_t seed) : context_(new VerilatedContext) {
+    // Every register and RAM word starts random (verilated with --x-initial unique): the
+    // samples must depend on reset and inputs only.
+    context_->randReset(2);
+    context_->randSeed(static_cast<int>(seed & 0x7fffffff));
     context_->traceEverOn(!fst_path.empty());
     top_ = std::make_unique<Vbdda_top>(context_.get(), "TOP");
     if (!fst_path.empty()) {
@@ -83,7 +87,7 @@ Result simulate(const Point& start, const std::vector<Point>& blocks, const Opti
   if (o.out_ready_percent < 1 || o.out_ready_percent > 100)
     throw ValidationError("out_ready_percent must be 1..100");
 
-  Bench bench(o.fst_path);
+  Bench bench(o.fst_path, o.seed);
   Vbdda_top& top = bench.top();
   top.cfg_feed = static_cast<std::uint16_t>(o.feed);
   top.cfg_taps_log2 = static_cast<std::uint8_t>(taps_n);

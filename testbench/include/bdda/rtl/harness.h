@@ -30,7 +30,7 @@ struct Options {
   // The consumer takes an offered sample with this probability per clock (100: always); less
   // exercises the output handshake, which must not change the samples.
   int out_ready_percent = 100;
-  std::uint32_t seed = 1;
+  std::uint32_t seed = 1;  // for out_ready and for the random initial state of the model
 };
 
 struct Result {
