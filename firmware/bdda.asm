@@ -53,6 +53,7 @@
 .VAR v_feed = 0;            /* F, BLU per tick */
 .VAR v_shift = 0;           /* -n, for v = t >> n */
 .VAR v_tapmask = 0;         /* N - 1 */
+.VAR v_taps_log2 = 0;       /* n */
 .VAR v_underruns = 0;
 .VAR v_error = 0;           /* DP_E_* written to DP_ERROR */
 .VAR v_ticks = 0;           /* samples produced */
@@ -166,18 +167,14 @@ load_params:
         DM(v_nblocks) = R0;
         R0 = 1;
         DM(DP(DP_SEM_WINDOW + DP_SEM_PARAMS)) = R0;     /* release */
-        /* Check: 1 <= F <= DP_FEED_MAX, n <= DP_TAPS_LOG2_MAX. */
+        /* Check: n <= DP_TAPS_LOG2_MAX, then F (check_feed). */
         R1 = 0;
         R0 = DP_E_PARAM;
-        R2 = PASS R2;
-        IF EQ JUMP fatal;
         R7 = DP_TAPS_LOG2_MAX;
         COMP(R3, R7);
         IF GT JUMP fatal;
-        R0 = DP_E_FEED_BUDGET;
-        R7 = DP_FEED_MAX;
-        COMP(R2, R7);
-        IF GT JUMP fatal;
+        DM(v_taps_log2) = R3;
+        CALL check_feed;
         DM(v_feed) = R2;
         R7 = -R3;                       /* v = t >> n is ASHIFT t BY -n */
         DM(v_shift) = R7;
@@ -408,20 +405,35 @@ service_command:
         R2 = DM(DP(DP_PAR_FEED));
         R0 = 1;
         DM(DP(DP_SEM_WINDOW + DP_SEM_PARAMS)) = R0;
-        R1 = 0;
-        R0 = DP_E_PARAM;
-        R2 = PASS R2;
-        IF EQ JUMP fatal;
-        R0 = DP_E_FEED_BUDGET;
-        R1 = DP_FEED_MAX;
-        COMP(R2, R1);
-        R1 = 0;
-        IF GT JUMP fatal;
+        CALL check_feed;
         DM(v_feed) = R2;
         RTS;
 bad_command:
         R0 = DP_E_COMMAND; R1 = 0;
         JUMP fatal;
+
+/* F in R2 must be 1..DP_FEED_MAX, and the ring must hold the filter's lag: r trails r_raw by
+ * up to F (N - 1) / 2 entries while MAIN may run only B - 1 entries ahead of r, so an
+ * underrun-free run needs F (N + 1) / 2 <= B - 1 (docs/contract.md §5). Otherwise the motion is
+ * refused with the error code (fatal). Uses R0, R1, R6, R7. */
+check_feed:
+        R1 = 0;
+        R0 = DP_E_PARAM;
+        R2 = PASS R2;
+        IF EQ JUMP fatal;
+        R0 = DP_E_FEED_BUDGET;
+        R7 = DP_FEED_MAX;
+        COMP(R2, R7);
+        IF GT JUMP fatal;
+        R7 = DM(v_taps_log2);
+        R6 = 1;
+        R6 = LSHIFT R6 BY R7;
+        R6 = R6 + 1;
+        R6 = R2 * R6 (UUI);
+        R7 = 2 * (RING_ENTRIES - 1);
+        COMP(R6, R7);
+        IF GT JUMP fatal;
+        RTS;
 
 /* Request semaphore DP_SEM_PARAMS and spin until it is ours (the host holds it for a few words
  * only). Uses R0. */
