@@ -25,6 +25,10 @@ bdda::cli::Command reg("paper", [](CLI::App& app) {
   sub->add_option("--feed-mm-min", o->feed_mm_min, "feed")->capture_default_str();
   sub->add_option("--dt-ms", o->dt_ms, "sampling period")->capture_default_str();
   sub->add_option("--taps", o->taps, "feed filter taps")->capture_default_str();
+  o->waves_program = BDDA_SOURCE_DIR "/examples/mixed.nc";
+  sub->add_option("--waves-program", o->waves_program,
+                  "G-code program whose waves each path writes ('' for none)")
+      ->capture_default_str();
   sub->callback([o, update_docs] {
     if (*update_docs) o->docs_table = "docs/reproduction.md";
     o->paths = bdda::cli::paper_paths();

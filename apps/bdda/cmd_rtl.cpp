@@ -27,7 +27,15 @@ bdda::Trace paper_column(const bdda::Program& program, std::int32_t feed, int ta
              std::to_string(rtl.rejected_blocks);
   return rtl.trace;
 }
-bdda::cli::PaperPath paper_path({"RTL (Verilator)", paper_column});
+void paper_waves(const bdda::Program& program, std::int32_t feed, int taps, const std::string& path) {
+  bdda::rtl::Options options;
+  options.feed = feed;
+  options.taps = taps;
+  options.fst_path = path;
+  bdda::rtl::run_program(program, options);
+}
+bdda::cli::PaperPath paper_path({"RTL (Verilator)", paper_column, paper_waves, "fst",
+                                 "open with `gtkwave FILE waves/rtl.gtkw`"});
 
 struct RtlArgs {
   bdda::cli::MotionOptions motion;

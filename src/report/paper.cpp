@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +15,7 @@
 #include "bdda/golden/cam.h"
 #include "bdda/golden/dda.h"
 #include "bdda/golden/feed_filter.h"
+#include "bdda/golden/gcode.h"
 #include "bdda/golden/methods.h"
 #include "bdda/golden/sha256.h"
 #include "bdda/report/gnuplot.h"
@@ -327,6 +329,36 @@ std::string reproduce_paper(const PaperOptions& o) {
         }
         md << fmt::format("| {} | {} | {} | {} |\n", path.name, du_tag(s.du), verdict, notes);
       }
+    md << "\n";
+  }
+
+  // Waves of a short program, one file per path that can write them.
+  if (!o.waves_program.empty()) {
+    md << "## Waves\n\n";
+    bool any = false;
+    for (const auto& path : o.paths) {
+      if (!path.waves) continue;
+      any = true;
+      fs::create_directories(dir + "/waves");
+      std::string base;  // "RTL (Verilator)" -> "rtl_verilator"
+      for (char c : path.name) {
+        if (std::isalnum(static_cast<unsigned char>(c)))
+          base.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
+        else if (!base.empty() && base.back() != '_')
+          base.push_back('_');
+      }
+      while (!base.empty() && base.back() == '_') base.pop_back();
+      const std::string file = "waves/" + base + "." + path.wave_ext;
+      try {
+        const Program wave_prog = segment_part(parse_gcode_file(o.waves_program), 4e-4);
+        path.waves(wave_prog, feed, o.taps, dir + "/" + file);
+        md << fmt::format("- {}: [`{}`]({}) of `{}`; {}\n", path.name, file, file,
+                          fs::path(o.waves_program).filename().string(), path.viewer_hint);
+      } catch (const std::exception& e) {
+        md << fmt::format("- {}: no waves: {}\n", path.name, e.what());
+      }
+    }
+    if (!any) md << "No path that writes waves is built into this `bdda`.\n";
     md << "\n";
   }
 

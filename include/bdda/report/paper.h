@@ -18,6 +18,12 @@ struct VerificationPath {
   std::string name;  // column title, e.g. "DSP board (SystemC)"
   // Returns the trace it produced; notes (cycle counts, errors) go into *notes.
   std::function<Trace(const Program& program, std::int32_t feed, int taps, std::string* notes)> run;
+  // Optional: writes waves of a run to `path` (extension `wave_ext`) for `bdda paper`'s waves
+  // section; `viewer_hint` says how to open them (e.g. the .gtkw save file).
+  std::function<void(const Program& program, std::int32_t feed, int taps, const std::string& path)>
+      waves;
+  std::string wave_ext;
+  std::string viewer_hint;
 };
 
 struct PaperOptions {
@@ -27,6 +33,8 @@ struct PaperOptions {
   double dt_ms = 2;
   int taps = 16;
   std::vector<VerificationPath> paths;
+  // The short program every path writes waves of (a full paper run would give 100s of MB).
+  std::string waves_program;  // G-code file; empty: no waves
 };
 
 // Writes OUT/index.md, OUT/*.png (+ .gp, .dat) and returns the path of index.md.
