@@ -425,6 +425,7 @@ check_feed:
         R7 = DP_FEED_MAX;
         COMP(R2, R7);
         IF GT JUMP fatal;
+#ifndef BDDA_NO_RING_CHECK  /* defined only by `bdda budget --measure`, to see the underruns */
         R7 = DM(v_taps_log2);
         R6 = 1;
         R6 = LSHIFT R6 BY R7;
@@ -433,6 +434,7 @@ check_feed:
         R7 = 2 * (RING_ENTRIES - 1);
         COMP(R6, R7);
         IF GT JUMP fatal;
+#endif
         RTS;
 
 /* Request semaphore DP_SEM_PARAMS and spin until it is ours (the host holds it for a few words
