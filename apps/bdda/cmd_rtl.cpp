@@ -1,6 +1,7 @@
 // bdda rtl: the FPGA variant (rtl/, verilated) on a program, checked against the golden model.
 #include <iostream>
 #include <memory>
+#include <string>
 
 #include "bdda/golden/analysis.h"
 #include "bdda/golden/methods.h"
@@ -8,8 +9,33 @@
 #include "bdda/rtl/harness.h"
 #include "command.h"
 #include "motion_options.h"
+#include "paper_paths.h"
 
 namespace {
+
+// The RTL column of `bdda paper`.
+bdda::Trace paper_column(const bdda::Program& program, std::int32_t feed, int taps,
+                         std::string* notes) {
+  bdda::rtl::Options options;
+  options.feed = feed;
+  options.taps = taps;
+  auto rtl = bdda::rtl::run_program(program, options);
+  if (notes)
+    *notes = std::to_string(rtl.clock_cycles) + " clocks at " +
+             std::to_string(rtl.clocks_per_tick) + " per tick; underruns " +
+             std::to_string(rtl.underruns) + ", rejected blocks " +
+             std::to_string(rtl.rejected_blocks);
+  return rtl.trace;
+}
+void paper_waves(const bdda::Program& program, std::int32_t feed, int taps, const std::string& path) {
+  bdda::rtl::Options options;
+  options.feed = feed;
+  options.taps = taps;
+  options.fst_path = path;
+  bdda::rtl::run_program(program, options);
+}
+bdda::cli::PaperPath paper_path({"RTL (Verilator)", paper_column, paper_waves, "fst",
+                                 "open with `gtkwave FILE waves/rtl.gtkw`"});
 
 struct RtlArgs {
   bdda::cli::MotionOptions motion;
