@@ -136,13 +136,22 @@ bdda::Trace run_in_child(const BoardJob& job, const bdda::sharc::Image& image, s
   return t;
 }
 
+BoardJob paper_job(const bdda::Program& program, std::int32_t feed, int taps) {
+  const auto golden_ticks = bdda::run_buffered_dda(program, feed, taps).samples.size();
+  return make_job(program, feed, taps, 2, 40, golden_ticks);
+}
+
 bdda::cli::PaperPath paper_path(
     {"DSP board (SystemC)",
      [](const bdda::Program& program, std::int32_t feed, int taps, std::string* notes) {
-       const auto golden_ticks = bdda::run_buffered_dda(program, feed, taps).samples.size();
-       const auto job = make_job(program, feed, taps, 2, 40, golden_ticks);
-       return run_in_child(job, firmware_image(""), notes);
-     }});
+       return run_in_child(paper_job(program, feed, taps), firmware_image(""), notes);
+     },
+     [](const bdda::Program& program, std::int32_t feed, int taps, const std::string& path) {
+       auto job = paper_job(program, feed, taps);
+       job.config.vcd_file = path;
+       run_in_child(job, firmware_image(""), nullptr);
+     },
+     "vcd", "open with `gtkwave FILE waves/board.gtkw`"});
 
 bdda::cli::Command reg("board", [](CLI::App& app) {
   auto args = std::make_shared<BoardArgs>();
