@@ -215,6 +215,7 @@ bdda::cli::Command reg("board", [](CLI::App& app) {
       json["blocks_sent"] = r.host.blocks_sent;
       json["dsp_external_accesses"] = r.dsp_accesses;
       json["dsp_busy_stalls"] = r.dsp_busy_stalls;
+      json["dsp_busy_unheld"] = r.dsp_busy_unheld;
       json["dpram_ordering_violations"] = r.ordering_violations;
       json["block_slots"] = r.block_slots;
       json["sample_slots"] = r.sample_slots;

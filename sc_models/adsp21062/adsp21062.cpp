@@ -106,7 +106,6 @@ uint32_t Adsp21062::access(iss::ExternalAccess& a) {
     std::memcpy(&value, data, sizeof value);
     a.data = value;
   }
-  if (timing.busy_wait > SC_ZERO_TIME) ++busy_stalls_;
   // A new board event earlier than the slice's end (INT_L raised, INT_R cleared, BUSY): stop
   // after this instruction so the core does not run past it.
   const uint64_t event_cycle = cycle_at(pending_horizon());
@@ -117,8 +116,19 @@ uint32_t Adsp21062::access(iss::ExternalAccess& a) {
   }
   // ACK: the device held the access for (busy wait + hold), in whole DSP cycles.
   const sc_time took = delay - before;
-  const uint64_t cycles = (took.value() + clock_.value() - 1) / clock_.value();
-  return static_cast<uint32_t>(std::max<uint64_t>(cycles, 1));
+  const uint32_t cycles = static_cast<uint32_t>(
+      std::max<uint64_t>((took.value() + clock_.value() - 1) / clock_.value(), 1));
+  if (timing.busy_wait > SC_ZERO_TIME) {
+    ++busy_stalls_;
+    // A wait mode that does not wait for ACK ends the bus cycle early: on the board the access
+    // would read invalid data or lose its write (board.md §A.5); the model still performs it.
+    const int region =
+        iss::timing::external_bank(a.address, core_.state().iop.reg[iss::IopRegisters::SYSCON]);
+    uint32_t mode = 0, states = 0;
+    iss::timing::wait_fields(core_.state().iop.reg[iss::IopRegisters::WAIT], region, mode, states);
+    if (iss::timing::external_cycles(mode, states, cycles) < cycles) ++busy_unheld_;
+  }
+  return cycles;
 }
 
 void Adsp21062::apply_pins() {

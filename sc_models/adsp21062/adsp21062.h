@@ -66,6 +66,9 @@ class Adsp21062 : public sc_core::sc_module, private sharc::iss::ExternalPort {
   uint64_t instructions() const { return core_.instructions(); }
   uint64_t external_accesses() const { return accesses_; }
   uint64_t busy_stalls() const { return busy_stalls_; }
+  // Accesses held by BUSY that the WAIT register's mode did not wait for (ACK ignored): on the
+  // real board their data is invalid. Zero with a wait mode that honours ACK.
+  uint64_t busy_unheld() const { return busy_unheld_; }
   uint64_t slices() const { return slices_; }
   DspState dsp_state() const;
 
@@ -102,7 +105,7 @@ class Adsp21062 : public sc_core::sc_module, private sharc::iss::ExternalPort {
   uint64_t idle_skipped_ = 0;  // cycles the core did not run because it slept in IDLE
   uint64_t slice_limit_ = 0;   // end cycle (exclusive) of the slice being run
   bool slice_ended_ = false;   // an access ended the slice early
-  uint64_t accesses_ = 0, busy_stalls_ = 0, slices_ = 0;
+  uint64_t accesses_ = 0, busy_stalls_ = 0, busy_unheld_ = 0, slices_ = 0;
   bool pins_seen_[3] = {false, false, false};
   bool flags_in_seen_[4] = {false, false, false, false};
   uint8_t flags_out_seen_ = 0;

@@ -44,6 +44,7 @@ BoardRun run_board(const BoardConfig& config, const MotionProgram& program,
   r.instructions = board.dsp.instructions();
   r.dsp_accesses = board.dsp.external_accesses();
   r.dsp_busy_stalls = board.dsp.busy_stalls();
+  r.dsp_busy_unheld = board.dsp.busy_unheld();
   r.ordering_violations = board.dpram.ordering_violations();
   r.timer_ticks = board.timer.expiries();
   r.block_slots = board.dpram.peek(DP_BLK_SLOTS);

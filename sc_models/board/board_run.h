@@ -21,6 +21,7 @@ struct BoardRun {
   uint64_t instructions = 0;         // DSP instructions executed
   uint64_t dsp_accesses = 0;         // external accesses of the DSP
   uint64_t dsp_busy_stalls = 0;      // of them held by BUSY
+  uint64_t dsp_busy_unheld = 0;      // of those, ended early by a wait mode that ignores ACK
   uint64_t ordering_violations = 0;  // IDT7024: accesses presented out of time order (0)
   uint64_t timer_ticks = 0;          // expiries of the board timer
   unsigned block_slots = 0;          // ring geometry the firmware published in the DPRAM

@@ -84,6 +84,34 @@ TEST(Adsp21062, DpramEchoThroughTheDecoderAndTheIdt7024) {
   EXPECT_FALSE(b.dsp.halted());
 }
 
+TEST(Adsp21062, BusyIgnoredByTheWaitModeIsCounted) {
+  // WAIT bank 0 = mode 01 (internal wait states only), 1 wait state: 2-cycle reads that do not
+  // wait for ACK. Every read inside the host's 1 us window collides and ends early.
+  const auto image = sharc::assemble(R"(
+.SEGMENT/PM seg_rth;
+        NOP; NOP; NOP; NOP;
+        NOP; JUMP start; NOP; NOP;
+.ENDSEG;
+.SEGMENT/PM seg_pmco;
+start:  R1 = 0x21AD6B45;
+        DM(0x02) = R1;
+        LCNTR = 60, DO reads UNTIL LCE;
+reads:      R0 = DM(0x400200);
+        IDLE;
+.ENDSEG;
+)")
+                         .image;
+  DpramBench b("b", image);
+  b.script = [](DpramBench& h) {
+    wait(sc_time(1, SC_US));
+    h.access(false, 0x200, 0);
+  };
+  sc_start(sc_time(1, SC_MS));
+  EXPECT_FALSE(b.dsp.halted());
+  EXPECT_GE(b.dsp.busy_stalls(), 15u);  // reads every 2 cycles over a 40-cycle window
+  EXPECT_EQ(b.dsp.busy_unheld(), b.dsp.busy_stalls());
+}
+
 TEST(Adsp21062, FlagInputIsSeenByTheFirmware) {
   // MAIN spins on FLAG0_IN (an input after reset: MODE2.FLG0O = 0), then stores 1 to word 0x100.
   const auto image = sharc::assemble(R"(
@@ -165,6 +193,7 @@ reads:      R0 = DM(0x400200);
   // for that window: 40 cycles, and the host never waits.
   EXPECT_EQ(b.dpram.stats(Idt7024::kRight).busy_time, kCycle * 40.0);
   EXPECT_EQ(b.dpram.stats(Idt7024::kLeft).busy_waits, 0u);
+  EXPECT_EQ(b.dsp.busy_unheld(), 0u);  // mode 10 waits for ACK
 }
 
 }  // namespace
