@@ -209,8 +209,8 @@ bdda::cli::Command reg("board", [](CLI::App& app) {
       json["host_stop"] = bdda::sc::to_string(r.host.stop);
       json["host_detail"] = r.host.detail;
       json["underruns"] = r.host.underruns;
-      json["ticks"] = r.timer_ticks;
-      json["dsp_ticks"] = r.host.dsp_ticks;
+      json["ticks"] = r.host.dsp_ticks;     // ticks of motion the DSP counted (DP_TICKS)
+      json["timer_ticks"] = r.timer_ticks;  // expiries of the board timer, boot included
       json["samples"] = r.samples.size();
       json["blocks_sent"] = r.host.blocks_sent;
       json["dsp_external_accesses"] = r.dsp_accesses;
