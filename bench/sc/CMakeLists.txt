@@ -23,3 +23,9 @@ foreach(mode idle_tick compute)
                              BDDA_BENCH_FIRMWARE="test_${mode}")
   add_dependencies(bench_sc_board_${mode} firmware_test_${mode})
 endforeach()
+
+# The whole board with the real firmware (firmware/bdda.asm) on a long program.
+bdda_sc_bench(bench_sc_board_firmware board_firmware_bench.cpp bdda_sc_board)
+target_compile_definitions(bench_sc_board_firmware PRIVATE
+                           BDDA_FIRMWARE_IMAGE="${BDDA_FIRMWARE_IMAGE_bdda}")
+add_dependencies(bench_sc_board_firmware firmware_bdda)
