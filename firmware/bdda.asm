@@ -25,9 +25,10 @@
 #define HIST_MAX 1024              /* 2^DP_TAPS_LOG2_MAX */
 #define DP(w) (DP_DSP_BASE + (w))  /* DSP address of DPRAM word w */
 #define WAIT_REG 0x02              /* IOP register WAIT (sharc.md §8.2) */
-/* WAIT: bank MS0 (the DPRAM) with 1 internal wait state (EB0WM = 01, EB0WS = 1); the other
+/* WAIT: bank MS0 (the DPRAM) with 1 internal wait state and ACK (EB0WM = 10, EB0WS = 1), so an
+ * access held by the IDT7024's BUSY waits for it (board.md §A.5, §B.3); the other
  * fields keep their reset value 0x21AD6B5A (sharc.md §8.3). */
-#define WAIT_VALUE 0x21AD6B45
+#define WAIT_VALUE 0x21AD6B46
 #define IRQ2_EDGE 0x4              /* MODE2.IRQ2E: the timer pulse is an edge */
 #define IMASK_IRQS 0xC0            /* IRQ2I (bit 6, timer) and IRQ1I (bit 7, mailbox) */
 #define IRPTEN 0x1000              /* MODE1 bit 12 */
