@@ -18,6 +18,7 @@
 #include "bdda/golden/trace.h"
 #include "bdda_firmware_paths.h"
 #include "board/board_run.h"
+#include "board_job.h"
 #include "command.h"
 #include "dpram_protocol.h"
 #include "motion_options.h"
@@ -25,116 +26,20 @@
 
 namespace {
 
+using bdda::cli::BoardJob;
+using bdda::cli::dsp_failed;
+using bdda::cli::dsp_verdict;
+using bdda::cli::firmware_image;
+using bdda::cli::make_job;
+using bdda::cli::run_in_child;
+using bdda::cli::to_trace;
+
 struct BoardArgs {
   bdda::cli::MotionOptions motion;
   double clock_mhz = 40;
   std::string vcd;
   std::string firmware;
 };
-
-// The firmware: the image assembled at build time, else the source compiled in (assembled now).
-bdda::sharc::Image firmware_image(const std::string& override_path) {
-  if (!override_path.empty()) return bdda::sc::load_firmware(override_path, BDDA_FIRMWARE_DIR);
-  if (std::filesystem::exists(BDDA_FIRMWARE_IMAGE))
-    return bdda::sc::load_firmware(BDDA_FIRMWARE_IMAGE);
-  return bdda::sc::load_firmware(BDDA_FIRMWARE_SOURCE, BDDA_FIRMWARE_DIR);
-}
-
-struct BoardJob {
-  bdda::sc::BoardConfig config;
-  bdda::sc::MotionProgram program;
-  sc_core::sc_time limit;
-};
-
-BoardJob make_job(const bdda::Program& program, std::int32_t feed, int taps, double dt_ms,
-                  double clock_mhz, std::size_t expected_ticks) {
-  if (!(clock_mhz > 0 && clock_mhz <= 1000))
-    throw bdda::ValidationError("--clock-mhz must be in (0, 1000], got " +
-                                std::to_string(clock_mhz));
-  if (feed < 1 || feed > DP_FEED_MAX)
-    throw bdda::ValidationError("F = " + std::to_string(feed) + " BLU/tick is outside 1.." +
-                                std::to_string(DP_FEED_MAX) + ", the DSP's budget");
-  BoardJob j;
-  // sc_time has 1 ps resolution: the clock period is rounded to whole picoseconds.
-  j.config.dsp_clock = sc_core::sc_time(std::round(1e6 / clock_mhz), sc_core::SC_PS);
-  j.config.timer_period = sc_core::sc_time(std::round(dt_ms * 1e9), sc_core::SC_PS);
-  const auto plan = bdda::plan_blocks(program);
-  j.program.start = {plan.start[0], plan.start[1], plan.start[2]};
-  for (const auto& b : plan.blocks) j.program.blocks.push_back({b[0], b[1], b[2]});
-  j.program.feed = static_cast<std::uint16_t>(feed);
-  j.program.taps_log2 = static_cast<std::uint16_t>(bdda::taps_log2(taps));
-  // Generous: the golden number of ticks, twice, plus boot and filling.
-  j.limit = j.config.timer_period * (2.0 * static_cast<double>(expected_ticks) + 1000) +
-            sc_core::sc_time(1, sc_core::SC_SEC);
-  return j;
-}
-
-bdda::Trace to_trace(const std::vector<bdda::sc::HostSample>& samples) {
-  bdda::Trace t;
-  for (const auto& s : samples) t.samples.push_back({s.t, {s.x, s.y, s.z}, s.v});
-  return t;
-}
-
-bool dsp_failed(const bdda::sc::BoardRun& r) {
-  return !r.dsp_error.empty() || r.host.stop != bdda::sc::HostStop::done;
-}
-
-std::string dsp_verdict(const bdda::sc::BoardRun& r) {
-  if (!r.dsp_error.empty()) return "ISS stopped: " + r.dsp_error;
-  if (r.host.stop == bdda::sc::HostStop::running)
-    return "the simulation reached its time limit (" + std::to_string(r.simulated_seconds) +
-           " s) before the host finished";
-  std::string s = std::string("host: ") + bdda::sc::to_string(r.host.stop) + " (" + r.host.detail +
-                  "), DSP status " +
-                  bdda::dpram::to_string(static_cast<bdda::dpram::Status>(r.host.dsp_status)) +
-                  ", error " +
-                  bdda::dpram::to_string(static_cast<bdda::dpram::Error>(r.host.dsp_error));
-  if (r.host.dsp_error != DP_E_NONE) s += " (arg " + std::to_string(r.host.dsp_error_arg) + ")";
-  return s;
-}
-
-// `bdda paper` runs three programs in one process, but SystemC elaborates once per process:
-// each board run happens in a child, which hands its trace back in a temporary CSV file.
-bdda::Trace run_in_child(const BoardJob& job, const bdda::sharc::Image& image, std::string* notes) {
-  const auto dir = std::filesystem::temp_directory_path();
-  const std::string stem = (dir / ("bdda_board_" + std::to_string(::getpid()))).string();
-  const std::string csv = stem + ".csv", note = stem + ".txt";
-  std::fflush(nullptr);
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error("fork failed");
-  if (pid == 0) {
-    int code = 1;
-    try {
-      const auto r = bdda::sc::run_board(job.config, job.program, image, job.limit);
-      bdda::write_trace_csv(csv, to_trace(r.samples));
-      std::ofstream(note) << r.cycles << " cycles, " << r.instructions << " instructions, "
-                          << r.host.underruns << " underruns, "
-                          << std::to_string(r.host_seconds).substr(0, 5) << " s"
-                          << (dsp_failed(r) ? "; " + dsp_verdict(r) : std::string());
-      code = 0;
-    } catch (const std::exception& e) {
-      std::ofstream(note) << e.what();
-    }
-    std::fflush(nullptr);
-    std::_Exit(code);
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  std::string text;
-  {
-    std::ifstream in(note);
-    std::getline(in, text);
-  }
-  std::filesystem::remove(note);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::filesystem::remove(csv);
-    throw std::runtime_error("board simulation failed: " + text);
-  }
-  if (notes) *notes = text;
-  bdda::Trace t = bdda::read_trace_csv(csv);
-  std::filesystem::remove(csv);
-  return t;
-}
 
 BoardJob paper_job(const bdda::Program& program, std::int32_t feed, int taps) {
   const auto golden_ticks = bdda::run_buffered_dda(program, feed, taps).samples.size();

@@ -24,12 +24,14 @@ sharc::Image load_firmware(const std::string& path, const std::string& include_d
 }
 
 BoardRun run_board(const BoardConfig& config, const MotionProgram& program,
-                   const sharc::Image& firmware, sc_core::sc_time limit) {
+                   const sharc::Image& firmware, sc_core::sc_time limit,
+                   const CoreHookFactory& hook) {
   // The kernel's notes ("simulation stopped by user", the VCD timescale) are not news here.
   sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
   VcdTrace vcd(config.vcd_file);
   Board board("board", config, program, firmware);
   if (vcd) board.trace(vcd.file());
+  if (hook) board.dsp.core().set_commit_hook(hook(board.dsp.core()));
 
   const auto t0 = std::chrono::steady_clock::now();
   sc_core::sc_start(limit);

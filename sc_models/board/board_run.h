@@ -2,11 +2,13 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include <systemc>
 
+#include "adsp21062/core/core.h"
 #include "bdda/sharc/image.h"
 #include "board/board_config.h"
 #include "host/host.h"
@@ -35,8 +37,14 @@ struct BoardRun {
 // assembly source (.asm, assembled now with firmware/ as include directory).
 sharc::Image load_firmware(const std::string& path, const std::string& include_dir = "");
 
+// Called once the board is built, before the simulation starts: returns the commit hook to
+// attach to the DSP core (the timing-budget profiler, a scoreboard), or nullptr. The hook must
+// outlive run_board(); the core does not.
+using CoreHookFactory = std::function<sharc::iss::CommitHook*(sharc::iss::Core& core)>;
+
 // Elaborates the board, simulates until the host is done, the DSP stops on an error, or `limit`.
 BoardRun run_board(const BoardConfig& config, const MotionProgram& program,
-                   const sharc::Image& firmware, sc_core::sc_time limit);
+                   const sharc::Image& firmware, sc_core::sc_time limit,
+                   const CoreHookFactory& hook = {});
 
 }  // namespace bdda::sc

@@ -1,0 +1,135 @@
+#include "board_job.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include "bdda/error.h"
+#include "bdda/golden/feed_filter.h"
+#include "bdda/golden/methods.h"
+#include "bdda/sharc/assembler.h"
+#include "bdda_firmware_paths.h"
+#include "dpram_protocol.h"
+
+namespace bdda::cli {
+
+sharc::Image firmware_image(const std::string& override_path,
+                            const std::vector<std::pair<std::string, std::string>>& defines) {
+  if (!defines.empty()) {
+    sharc::AssembleOptions options;
+    options.include_dirs = {BDDA_FIRMWARE_DIR};
+    options.defines = defines;
+    return sharc::assemble_file(override_path.empty() ? BDDA_FIRMWARE_SOURCE : override_path,
+                                options)
+        .image;
+  }
+  if (!override_path.empty()) return sc::load_firmware(override_path, BDDA_FIRMWARE_DIR);
+  if (std::filesystem::exists(BDDA_FIRMWARE_IMAGE))
+    return sc::load_firmware(BDDA_FIRMWARE_IMAGE);
+  return sc::load_firmware(BDDA_FIRMWARE_SOURCE, BDDA_FIRMWARE_DIR);
+}
+
+BoardJob make_job(const Program& program, std::int32_t feed, int taps, double dt_ms,
+                  double clock_mhz, std::size_t expected_ticks) {
+  if (!(clock_mhz > 0 && clock_mhz <= 1000))
+    throw ValidationError("--clock-mhz must be in (0, 1000], got " +
+                                std::to_string(clock_mhz));
+  if (feed < 1 || feed > DP_FEED_MAX)
+    throw ValidationError("F = " + std::to_string(feed) + " BLU/tick is outside 1.." +
+                                std::to_string(DP_FEED_MAX) + ", the DSP's budget");
+  BoardJob j;
+  // sc_time has 1 ps resolution: the clock period is rounded to whole picoseconds.
+  j.config.dsp_clock = sc_core::sc_time(std::round(1e6 / clock_mhz), sc_core::SC_PS);
+  j.config.timer_period = sc_core::sc_time(std::round(dt_ms * 1e9), sc_core::SC_PS);
+  const auto plan = plan_blocks(program);
+  j.program.start = {plan.start[0], plan.start[1], plan.start[2]};
+  for (const auto& b : plan.blocks) j.program.blocks.push_back({b[0], b[1], b[2]});
+  j.program.feed = static_cast<std::uint16_t>(feed);
+  j.program.taps_log2 = static_cast<std::uint16_t>(taps_log2(taps));
+  // Generous: the golden number of ticks, twice, plus boot and filling.
+  j.limit = j.config.timer_period * (2.0 * static_cast<double>(expected_ticks) + 1000) +
+            sc_core::sc_time(1, sc_core::SC_SEC);
+  return j;
+}
+
+Trace to_trace(const std::vector<sc::HostSample>& samples) {
+  Trace t;
+  for (const auto& s : samples) t.samples.push_back({s.t, {s.x, s.y, s.z}, s.v});
+  return t;
+}
+
+bool dsp_failed(const sc::BoardRun& r) {
+  return !r.dsp_error.empty() || r.host.stop != sc::HostStop::done;
+}
+
+std::string dsp_verdict(const sc::BoardRun& r) {
+  if (!r.dsp_error.empty()) return "ISS stopped: " + r.dsp_error;
+  if (r.host.stop == sc::HostStop::running)
+    return "the simulation reached its time limit (" + std::to_string(r.simulated_seconds) +
+           " s) before the host finished";
+  std::string s = std::string("host: ") + sc::to_string(r.host.stop) + " (" + r.host.detail +
+                  "), DSP status " +
+                  dpram::to_string(static_cast<dpram::Status>(r.host.dsp_status)) +
+                  ", error " +
+                  dpram::to_string(static_cast<dpram::Error>(r.host.dsp_error));
+  if (r.host.dsp_error != DP_E_NONE) s += " (arg " + std::to_string(r.host.dsp_error_arg) + ")";
+  return s;
+}
+
+std::string in_child(const std::function<std::string()>& work) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const std::string out = (dir / ("bdda_child_" + std::to_string(::getpid()) + ".txt")).string();
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    int code = 1;
+    std::string text;
+    try {
+      text = work();
+      code = 0;
+    } catch (const std::exception& e) {
+      text = e.what();
+    }
+    std::ofstream(out, std::ios::binary) << text;
+    std::fflush(nullptr);
+    std::_Exit(code);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  std::string text;
+  {
+    std::ifstream in(out, std::ios::binary);
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  std::filesystem::remove(out);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw std::runtime_error("board simulation failed: " +
+                             (text.empty() ? std::string("the child process died") : text));
+  return text;
+}
+
+Trace run_in_child(const BoardJob& job, const sharc::Image& image, std::string* notes) {
+  // The child sends back its note on the first line, then the trace CSV.
+  const std::string text = in_child([&] {
+    const auto r = sc::run_board(job.config, job.program, image, job.limit);
+    std::ostringstream out;
+    out << r.cycles << " cycles, " << r.instructions << " instructions, " << r.host.underruns
+        << " underruns, " << std::to_string(r.host_seconds).substr(0, 5) << " s"
+        << (dsp_failed(r) ? "; " + dsp_verdict(r) : std::string()) << "\n";
+    write_trace_csv(out, to_trace(r.samples));
+    return out.str();
+  });
+  const auto eol = text.find('\n');
+  if (notes) *notes = text.substr(0, eol);
+  std::istringstream csv(eol == std::string::npos ? std::string() : text.substr(eol + 1));
+  return read_trace_csv(csv, "board trace");
+}
+
+}  // namespace cli
