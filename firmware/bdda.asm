@@ -305,8 +305,8 @@ dda_chunk:
         R7 = DM(v_r);
         R5 = DM(v_written);
         R7 = R7 - R5;
-        R5 = RING_ENTRIES;
-        R7 = R7 + R5;                           /* free = r + B - w */
+        R5 = RING_ENTRIES - 1;
+        R7 = R7 + R5;                           /* free = r + B - 1 - w: entry n needs n - r <= B - 1 */
         R5 = DM(v_left);
         R7 = MIN(R7, R5);                       /* chunk = min(steps left, free) */
         IF GT JUMP chunk_go;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "bdda/golden/feed_filter.h"
+
 namespace bdda::budget {
 
 Budget summarize(const Profiler& p, const RunFacts& f) {
@@ -48,6 +50,51 @@ Budget summarize(const Profiler& p, const RunFacts& f) {
   b.f_predicted = std::min(b.f_cycles, b.f_ring);
   b.binding = b.f_cycles < b.f_ring ? "cycles" : "ring";
   return b;
+}
+
+bool fluid_runs_clean(const FluidModel& m, std::int32_t feed) {
+  FeedFilter filter(feed, m.taps);
+  std::int64_t total = 0;
+  for (auto l : m.lengths) total += l;
+  std::int64_t written = 0;  // w
+  std::size_t block = 0;
+  double done_in_block = -1;  // < 0: the block's overhead is not paid yet
+  bool moving = false;
+  const double main_budget = static_cast<double>(m.cycles_per_tick) - m.isr_cycles;
+  // Each loop iteration is one tick: the ISR, then MAIN for the rest of the tick.
+  for (std::int64_t tick = 0; tick < 100000000; ++tick) {
+    const bool end = block == m.lengths.size();
+    if (!moving && (end || written >= m.ring_entries / 2)) moving = true;
+    if (moving) {
+      if (filter.tick(written, end, total).underrun) return false;
+      if (filter.finished(total)) return true;
+    }
+    double cycles = main_budget;
+    while (block < m.lengths.size() && cycles > 0) {
+      if (done_in_block < 0) {
+        cycles -= m.block_cycles + m.chunk_cycles;
+        done_in_block = 0;
+        if (m.lengths[block] == 0) {  // no motion: the block costs its processing only
+          ++block;
+          done_in_block = -1;
+          continue;
+        }
+        if (cycles < 0) break;
+      }
+      const double left = m.lengths[block] - done_in_block;
+      const double room = static_cast<double>(filter.r() + m.ring_entries - 1 - written);
+      const double steps = std::min({left, room, std::floor(cycles / m.step_cycles[block])});
+      if (steps <= 0) break;  // the ring is full or the tick is used up
+      cycles -= steps * m.step_cycles[block];
+      done_in_block += steps;
+      written += static_cast<std::int64_t>(steps);
+      if (done_in_block >= m.lengths[block]) {
+        ++block;
+        done_in_block = -1;
+      }
+    }
+  }
+  return false;
 }
 
 double feed_m_min(std::int32_t f, double dt_ms) { return f / 1000.0 / (dt_ms / 1000.0) * 60.0 / 1000.0; }

@@ -76,8 +76,8 @@ const char* context_name(Context c) {
 }
 
 Profiler::Profiler(const FirmwareLayout& layout, sharc::iss::Core& core,
-                   std::uint64_t timeline_tick)
-    : layout_(layout), core_(core), timeline_tick_(timeline_tick) {
+                   std::uint64_t timeline_tick, std::uint64_t cycles_per_tick)
+    : layout_(layout), core_(core), timeline_tick_(timeline_tick), cycles_per_tick_(cycles_per_tick) {
   for (const auto& l : layout_.loops) loops_.push_back({l.name, l.moving_axes, 0, 0});
 }
 
@@ -113,7 +113,12 @@ void Profiler::commit(const sharc::iss::Commit& c) {
     add_segment(Context::kIdle, last_end_, c.cycle);
   }
   if (c.interrupt == kTimerBit) {
-    if (in_timeline_) in_timeline_ = false;  // the timeline covers exactly one tick
+    if (in_timeline_) {  // the timeline covers exactly one tick; what was not executed is IDLE
+      const std::uint64_t covered = timeline_.empty() ? 0 : timeline_.back().end;
+      if (covered < cycles_per_tick_)
+        add_segment(Context::kIdle, timeline_start_ + covered, timeline_start_ + cycles_per_tick_);
+      in_timeline_ = false;
+    }
     TickRecord t;
     t.cycle = c.cycle;
     t.buffered = static_cast<std::int64_t>(core_.read_dm32(layout_.v_written)) -

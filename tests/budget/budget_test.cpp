@@ -58,7 +58,7 @@ TEST(Profiler, AttributesEveryCycle) {
   bdda::sharc::iss::Core core(port);
   core.write_dm32(0x2E000, 5000);  // w
   core.write_dm32(0x2E001, 1200);  // r
-  Profiler p(layout(), core, 1);
+  Profiler p(layout(), core, 1, 1000);
   std::uint64_t t = 0;
   p.commit(rec(t, 3, 0x20200, 6));  // timer entry, interrupting MAIN at 0x20200
   t += 3;

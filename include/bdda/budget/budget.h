@@ -40,6 +40,24 @@ struct Budget {
 
 Budget summarize(const Profiler& profiler, const RunFacts& facts);
 
+// The DSP as a fluid model, to predict the feed it sustains from the measured unit costs: each
+// tick the ISR runs first (isr cycles), then MAIN has the rest of the tick for its blocks, each
+// costing block_cycles + chunk_cycles + l * step_cycles[its loop], and may not run more than
+// B - 1 entries ahead of the ISR's r; the ISR runs the contract's filter (contract §4) and
+// counts an underrun when fewer than F entries are ahead of r_raw. Motion starts at B/2.
+struct FluidModel {
+  std::uint64_t cycles_per_tick = 80000;
+  double isr_cycles = 115;
+  double block_cycles = 160;
+  double chunk_cycles = 30;
+  std::vector<std::uint32_t> lengths;      // l of each block
+  std::vector<double> step_cycles;         // per block: cycles per DDA step of its loop
+  std::int64_t ring_entries = 8192;
+  int taps = 16;
+};
+// True when the model runs the whole program at F without an underrun.
+bool fluid_runs_clean(const FluidModel& model, std::int32_t feed);
+
 // Feed in m/min for F BLU per tick.
 double feed_m_min(std::int32_t f, double dt_ms);
 

@@ -43,7 +43,7 @@ struct Segment {  // a stretch of one context inside one tick, in cycles from th
 };
 
 struct TickRecord {
-  std::uint64_t cycle = 0;        // timer interrupt entry
+  std::uint64_t cycle = 0;        // timer interrupt entry, in the core's executed cycles
   std::uint32_t isr_cycles = 0;   // entry + vector + ISR body
   bool motion = false;            // the ISR produced a sample
   std::int64_t buffered = 0;      // w - r at entry: entries MAIN is ahead of the selection
@@ -58,8 +58,11 @@ struct LoopStats {
 class Profiler : public sharc::iss::CommitHook {
  public:
   // `core` is read (w, r) at each timer interrupt; `timeline_tick` (1-based count of timer
-  // interrupts) is the tick whose segments are kept for the timeline picture.
-  Profiler(const FirmwareLayout& layout, sharc::iss::Core& core, std::uint64_t timeline_tick);
+  // interrupts) is the tick whose segments are kept for the timeline picture. The core's own
+  // cycle count may leave out the cycles it slept in IDLE (the SystemC wrapper skips them), so
+  // the timeline's IDLE is whatever of `cycles_per_tick` the core did not execute.
+  Profiler(const FirmwareLayout& layout, sharc::iss::Core& core, std::uint64_t timeline_tick,
+           std::uint64_t cycles_per_tick);
 
   void commit(const sharc::iss::Commit& c) override;
   // Closes the books at the end of the run (cycle = core.cycle()).
@@ -84,6 +87,7 @@ class Profiler : public sharc::iss::CommitHook {
   FirmwareLayout layout_;
   sharc::iss::Core& core_;
   std::uint64_t timeline_tick_;
+  std::uint64_t cycles_per_tick_;
   std::vector<TickRecord> ticks_;
   std::vector<std::uint32_t> blocks_;
   std::vector<LoopStats> loops_;
