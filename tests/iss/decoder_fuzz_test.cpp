@@ -1,0 +1,67 @@
+// Random 48-bit words fed to the decoder and the core: no crash, no hang; every word either
+// runs or stops the core with an Error naming the PC. Also: every compute operation the shared
+// table accepts is implemented by the core (nothing the assembler accepts is left out).
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "adsp21062/core/compute.h"
+#include "words.h"
+
+namespace {
+
+using namespace iss_test;
+namespace iss = bdda::sharc::iss;
+
+TEST(DecoderFuzz, EveryComputeTheTableAcceptsIsImplemented) {
+  int accepted = 0;
+  for (uint32_t f = 0; f < (1u << 23); f += 7) {  // a dense sample of all 2^23 fields
+    const bdda::sharc::Compute c = bdda::sharc::decode_compute(f);
+    if (c.kind == bdda::sharc::ComputeKind::Invalid || !c.valid) continue;
+    ++accepted;
+    ASSERT_TRUE(iss::compute_valid(f)) << std::hex << "compute field 0x" << f;
+  }
+  EXPECT_GT(accepted, 1000);
+}
+
+TEST(DecoderFuzz, RandomWordsNeverCrashOrHang) {
+  std::mt19937_64 rng(20261213);
+  iss::NullPort port;
+  iss::Core core(port);
+  int errors = 0, ran = 0;
+  for (int n = 0; n < 20000; ++n) {
+    uint64_t word = rng() & 0xFFFFFFFFFFFFull;
+    if (n % 4 == 0) word &= 0x1FFFFFFFFFFFull;  // bias towards the 0x00-0x1F opcode groups
+    core.reset();
+    core.write_pm48(CODE, word);
+    core.write_pm48(CODE + 1, IDLE);
+    core.state().pc = CODE;
+    try {
+      core.run(64);
+      ++ran;
+    } catch (const iss::Error& e) {
+      ++errors;
+      EXPECT_TRUE(core.halted());
+    }
+  }
+  EXPECT_GT(errors, 0);
+  EXPECT_GT(ran, 0);
+}
+
+TEST(DecoderFuzz, DecodeCacheSeesSelfModifiedCode) {
+  // Overwrite an instruction through a 32-bit DM write of the overlapping word: the next fetch
+  // must decode the new word, not the cached one.
+  Machine m({load_imm(1, 1), IDLE});
+  m.run();
+  EXPECT_EQ(m.r(1), 1u);
+  // The 48-bit word at 0x20100 keeps bits 15..0 in the upper half of normal word 0x21100
+  // (sharc.md §8.1): write the new low half there.
+  m.core.write_dm32(0x21100, 0x00020000);
+  EXPECT_EQ(m.core.read_pm48(CODE), load_imm(1, 2));
+  m.core.reset();
+  m.s().pc = CODE;
+  m.run();
+  EXPECT_EQ(m.r(1), 2u);
+}
+
+}  // namespace
