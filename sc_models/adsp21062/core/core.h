@@ -4,12 +4,15 @@
 // ------------------------------------------------------
 //   ExternalPort& port = ...;        // memory.h: the board implements access() -> cycles
 //   Core core(port);                 // constructed in the reset state
-//   core.write_pm48(addr, word);     // load code (48-bit words) / data (write_dm32)
+//   core.load(image);                // an assembled image (bdda/sharc/image.h); sets no PC
+//   core.write_pm48(addr, word);     // or load code (48-bit words) / data (write_dm32)
 //   core.reset();                    // RSTI: registers to reset values, PC = 0x20004
 //   uint64_t n = core.run(max);      // run at most `max` cycles; returns the cycles that passed
 //                                    // (may exceed `max` by the penalty cycles of the last
 //                                    // instruction). Returns early when the core is in IDLE and
 //                                    // nothing internal (timer, pending latch) can wake it.
+//   core.idle_until(c);              // while in IDLE: let time pass up to cycle c (a wrapper
+//                                    // calls this when it wakes the core from an outside event)
 //   core.raise_irq(0..2);            // edge on IRQ0..2 (latched after the pin synchroniser)
 //   core.set_irq_level(pin, level);  // level-sensitive pins (MODE2.IRQxE = 0)
 //   core.set_flag_input(n, level);   // FLAG0..3 inputs
@@ -38,6 +41,7 @@
 
 #include "adsp21062/core/memory.h"
 #include "adsp21062/core/state.h"
+#include "bdda/sharc/image.h"
 #include "bdda/sharc/isa.h"
 
 namespace bdda::sharc::iss {
@@ -92,6 +96,8 @@ class Core {
 
   void reset();
   uint64_t run(uint64_t max_cycles);
+  void idle_until(uint64_t cycle);
+  void load(const Image& image);
 
   void raise_irq(int pin);
   void set_irq_level(int pin, bool asserted);
