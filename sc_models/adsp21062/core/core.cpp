@@ -891,37 +891,48 @@ void Core::fail(const std::string& why, uint64_t word) {
   throw Error(s_.pc, current_word_, why);
 }
 
-const Decoded& Core::decoded(uint32_t pc, uint64_t& word) {
-  int blk;
-  uint32_t idx;
-  if (internal_block(pc, blk, idx) && idx < addr::BLOCK_INSTRUCTIONS) {
-    Slot& slot = slots_[blk * addr::BLOCK_INSTRUCTIONS + idx];
-    if (!slot.filled) {
-      slot.word = mem_.read48(blk, idx);
-      slot.d = decode(slot.word);
-      slot.ok = slot.d.valid && compute_valid(slot.d.compute);
-      slot.filled = true;
-    }
-    word = slot.word;
-    current_word_ = word;
+const Core::Slot& Core::decoded(uint32_t pc) {
+  // Block 0 instructions live at 0x20000.., block 1 at 0x28000.. (aliases 0x30000, 0x38000).
+  uint32_t index = pc - addr::INTERNAL_BEGIN;
+  if (index >= addr::BLOCK_INSTRUCTIONS) {
+    int blk;
+    uint32_t idx;
+    index = (internal_block(pc, blk, idx) && blk == 1 && idx < addr::BLOCK_INSTRUCTIONS)
+                ? addr::BLOCK_INSTRUCTIONS + idx
+                : kSlots;
+  }
+  if (index < kSlots) {
+    Slot& slot = slots_[index];
+    if (!slot.filled) fill(slot, index);
+    current_word_ = slot.word;
     if (!slot.ok) {
       fail(slot.d.valid ? "unsupported compute operation" : "illegal instruction: " + slot.d.reason,
-           word);
+           slot.word);
     }
-    return slot.d;
+    return slot;
   }
   if (pc >= addr::EXTERNAL_BEGIN) {  // external code: fetched over the port each time
     ExternalAccess a{pc, 0, false, Bus::Fetch, cycle_};
     charge_external(pc, Bus::Fetch, a);
-    word = a.data & kWordMask;
-    current_word_ = word;
-    external_decoded_ = decode(word);
-    if (!external_decoded_.valid || !compute_valid(external_decoded_.compute))
-      fail("illegal instruction: " + external_decoded_.reason, word);
-    return external_decoded_;
+    external_slot_.word = a.data & kWordMask;
+    current_word_ = external_slot_.word;
+    external_slot_.d = decode(external_slot_.word);
+    external_slot_.cc = compile_compute(external_slot_.d.compute);
+    if (!external_slot_.d.valid || !compute_valid(external_slot_.d.compute))
+      fail("illegal instruction: " + external_slot_.d.reason, external_slot_.word);
+    return external_slot_;
   }
   current_word_ = 0;
   fail("instruction fetch from an address without program memory", 0);
+}
+
+void Core::fill(Slot& slot, uint32_t index) {
+  const int blk = index >= addr::BLOCK_INSTRUCTIONS ? 1 : 0;
+  slot.word = mem_.read48(blk, index - uint32_t(blk) * addr::BLOCK_INSTRUCTIONS);
+  slot.d = decode(slot.word);
+  slot.ok = slot.d.valid && compute_valid(slot.d.compute);
+  slot.cc = compile_compute(slot.d.compute);
+  slot.filled = true;
 }
 
 bool Core::condition(unsigned code) const {
@@ -975,8 +986,7 @@ bool Core::condition(unsigned code) const {
 
 void Core::step() {
   const uint32_t pc = s_.pc;
-  uint64_t word;
-  const Decoded& d = decoded(pc, word);
+  const Slot& slot = decoded(pc);
   next_pc_ = pc + 1;
   extra_ = 0;
   dm_access_ = pm_access_ = false;
@@ -987,7 +997,7 @@ void Core::step() {
     const LoopEntry& e = s_.loop_stack[s_.loop_sp - 1];
     loop_cond_ = e.type == 0 && condition(e.term);  // flags as seen by e-2
   }
-  execute_form(d);
+  execute_form(slot.d, slot.cc);
   if (dm_access_ || pm_access_) charge_memory_conflicts(pc);
   if (delay_count_) {
     if (--delay_count_ == 0) next_pc_ = delay_target_;

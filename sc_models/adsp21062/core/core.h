@@ -39,6 +39,7 @@
 #include <string>
 #include <vector>
 
+#include "adsp21062/core/compiled_compute.h"
 #include "adsp21062/core/memory.h"
 #include "adsp21062/core/state.h"
 #include "bdda/sharc/image.h"
@@ -128,15 +129,17 @@ class Core {
     bool filled = false;
     bool ok = false;
     uint64_t word = 0;
+    CompiledCompute cc;
     Decoded d;
   };
   static constexpr uint32_t kSlots = 2 * addr::BLOCK_INSTRUCTIONS;
-  const Decoded& decoded(uint32_t pc, uint64_t& word);
+  const Slot& decoded(uint32_t pc);
+  void fill(Slot& slot, uint32_t index);
   void invalidate_overlapping(int block, uint32_t index32);
 
   // Execution of one instruction; see core.cpp.
   void step();
-  void execute_form(const Decoded& d);
+  void execute_form(const Decoded& d, const CompiledCompute& cc);
   void jump_modifiers(const Decoded& d);
   bool condition(unsigned code) const;
   [[noreturn]] void fail(const std::string& why, uint64_t word);
@@ -240,7 +243,7 @@ class Core {
   std::array<uint8_t, 16> cache_lru_{};
 
   uint64_t current_word_ = 0;
-  Decoded external_decoded_;
+  Slot external_slot_;
   CommitHook* hook_ = nullptr;
   std::vector<MemWrite> mem_log_;
 };

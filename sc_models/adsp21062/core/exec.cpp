@@ -18,7 +18,7 @@ uint32_t reverse_bits(uint32_t v, int bits) {
 
 }  // namespace
 
-void Core::execute_form(const Decoded& d) {
+void Core::execute_form(const Decoded& d, const CompiledCompute& cc) {
   const uint32_t pc = s_.pc;
   switch (d.form) {
     case Form::Type1DualMove: {
@@ -38,13 +38,13 @@ void Core::execute_form(const Decoded& d) {
       } else {
         pv = mem_read(pa, true, false, d.pm_dreg);
       }
-      execute_compute(s_, d.compute);
+      cc.run(s_);
       if (!d.dm_write) s_.r[d.dm_dreg] = dv;
       if (!d.pm_write) s_.r[d.pm_dreg] = pv;
       return;
     }
     case Form::Type2Compute:
-      if (condition(d.cond)) execute_compute(s_, d.compute);
+      if (d.cond == 31 || condition(d.cond)) cc.run(s_);
       return;
     case Form::Type3UregMem:
     case Form::Type4DregImmMod: {
@@ -67,10 +67,10 @@ void Core::execute_form(const Decoded& d) {
       const bool px48 = pm && code == UREG_PX;
       if (d.d) {
         mem_write(a, pm, px48 ? s_.px : read_ureg(code), code);
-        execute_compute(s_, d.compute);
+        cc.run(s_);
       } else {
         const uint64_t v = mem_read(a, pm, px48, code);
-        execute_compute(s_, d.compute);
+        cc.run(s_);
         if (px48) {
           s_.px = v;
         } else {
@@ -82,7 +82,7 @@ void Core::execute_form(const Decoded& d) {
     case Form::Type5UregUreg: {
       if (!condition(d.cond)) return;
       const uint64_t v = read_ureg(d.src_ureg);
-      execute_compute(s_, d.compute);
+      cc.run(s_);
       write_ureg(d.ureg, v);
       return;
     }
@@ -111,7 +111,7 @@ void Core::execute_form(const Decoded& d) {
       const int ir = d.g ? 8 + d.i : d.i, mr = d.g ? 8 + d.m : d.m;
       note_dag_use(ir, mr);
       const int32_t modify = m_value(mr);
-      execute_compute(s_, d.compute);
+      cc.run(s_);
       post_modify(ir, modify);
       return;
     }
@@ -129,7 +129,7 @@ void Core::execute_form(const Decoded& d) {
       // With ELSE: true -> branch only, false -> compute only; without: true -> both.
       const bool c = condition(d.cond);
       const bool do_compute = d.else_branch ? !c : c;
-      if (do_compute) execute_compute(s_, d.compute);
+      if (do_compute) cc.run(s_);
       if (!c) return;
       if (d.form == Form::Type11Return) {
         do_return(d.rti != 0, d.db != 0);
@@ -167,7 +167,7 @@ void Core::execute_form(const Decoded& d) {
       } else {
         v = mem_read(a, false, false, d.dm_dreg);
       }
-      execute_compute(s_, d.compute);
+      cc.run(s_);
       if (!d.dm_write) s_.r[d.dm_dreg] = v;
       return;
     }
