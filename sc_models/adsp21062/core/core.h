@@ -133,7 +133,15 @@ class Core {
     Decoded d;
   };
   static constexpr uint32_t kSlots = 2 * addr::BLOCK_INSTRUCTIONS;
-  const Slot& decoded(uint32_t pc);
+  const Slot& decoded(uint32_t pc) {
+    const uint32_t index = pc - addr::INTERNAL_BEGIN;
+    if (index < addr::BLOCK_INSTRUCTIONS && slots_[index].filled && slots_[index].ok) {
+      current_word_ = slots_[index].word;
+      return slots_[index];
+    }
+    return decoded_slow(pc);
+  }
+  const Slot& decoded_slow(uint32_t pc);
   void fill(Slot& slot, uint32_t index);
   void invalidate_overlapping(int block, uint32_t index32);
 

@@ -3,6 +3,7 @@
 // before the compute runs and loaded registers are written after it (sharc.md §3.6).
 #include "adsp21062/core/compute.h"
 #include "adsp21062/core/core.h"
+#include "adsp21062/core/timing.h"
 
 namespace bdda::sharc::iss {
 namespace {
@@ -18,7 +19,7 @@ uint32_t reverse_bits(uint32_t v, int bits) {
 
 }  // namespace
 
-void Core::execute_form(const Decoded& d, const CompiledCompute& cc) {
+[[gnu::always_inline]] inline void Core::execute_form(const Decoded& d, const CompiledCompute& cc) {
   const uint32_t pc = s_.pc;
   switch (d.form) {
     case Form::Type1DualMove: {
@@ -284,6 +285,77 @@ void Core::jump_modifiers(const Decoded& d) {
     s_.imaskp &= ~(1u << bit);
     if (irq::PUSHES_STATUS & (1u << bit)) pop_status();
   }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The interpreter loop (kept with execute_form so that both inline into run()).
+
+[[gnu::always_inline]] inline void Core::step() {
+  const uint32_t pc = s_.pc;
+  const Slot& slot = decoded(pc);
+  next_pc_ = pc + 1;
+  extra_ = 0;
+  dm_access_ = pm_access_ = false;
+  dag_loaded_prev_ = dag_loaded_;
+  dag_loaded_ = 0;
+  dag_stalled_ = false;
+  if (pc == loop_test_pc_) {
+    const LoopEntry& e = s_.loop_stack[s_.loop_sp - 1];
+    loop_cond_ = e.type == 0 && condition(e.term);  // flags as seen by e-2
+  }
+  execute_form(slot.d, slot.cc);
+  if (dm_access_ || pm_access_) charge_memory_conflicts(pc);
+  if (delay_count_) {
+    if (--delay_count_ == 0) next_pc_ = delay_target_;
+  } else if ((pc == loop_test_pc_ || pc == loop_end_pc_) && next_pc_ == pc + 1) {
+    loop_end_checks(pc);
+  }
+  if (bank_delay_ && --bank_delay_ == 0) apply_banks(pending_banks_);
+  s_.pc = next_pc_;
+  cycle_ += timing::BASE_CYCLES + extra_;
+  ++instret_;
+}
+
+uint64_t Core::run(uint64_t max_cycles) {
+  const uint64_t start = cycle_;
+  const uint64_t limit = max_cycles > UINT64_MAX - start ? UINT64_MAX : start + max_cycles;
+  if (halted_) return 0;
+  while (cycle_ < limit) {
+    // Fast path: nothing pending, no trace.
+    if (__builtin_expect(cycle_ < next_event_ && !irq_hold_ && !(s_.irptl & s_.imask) && !idle_ &&
+                             !hook_,
+                         1)) {
+      step();
+      continue;
+    }
+    if (cycle_ >= next_event_) process_events();
+    int irq = -1;
+    if (irq_hold_) {
+      --irq_hold_;
+    } else if (s_.irptl & s_.imask) {
+      irq = acceptable_interrupt();
+    }
+    if (irq >= 0) {
+      take_interrupt(irq);
+      continue;
+    }
+    if (idle_) {  // wait for the next event, or give up if nothing can wake the core
+      if (next_event_ == UINT64_MAX) break;
+      cycle_ = next_event_ < limit ? next_event_ : limit;
+      continue;
+    }
+    if (!hook_) {
+      step();
+    } else {
+      const State before = s_;
+      const uint64_t at = cycle_;
+      const uint32_t pc = s_.pc;
+      mem_log_.clear();
+      step();
+      emit_commit(before, pc, current_word_, at, -1);
+    }
+  }
+  return cycle_ - start;
 }
 
 }  // namespace bdda::sharc::iss
