@@ -78,13 +78,16 @@ void run_workload(benchmark::State& state, const char* body) {
     cycles += core.run(kChunk);
     instructions += core.instructions() - before;
   }
-  state.counters["instr/s"] =
-      benchmark::Counter(double(instructions), benchmark::Counter::kIsRate);
+  state.counters["instr/s"] = benchmark::Counter(double(instructions), benchmark::Counter::kIsRate);
   state.counters["cycles/instr"] = double(cycles) / double(instructions ? instructions : 1);
 }
 
-void BM_DdaLoop(benchmark::State& state) { run_workload(state, kDda); }
-void BM_BranchAndInterrupt(benchmark::State& state) { run_workload(state, kBranchy); }
+void BM_DdaLoop(benchmark::State& state) {
+  run_workload(state, kDda);
+}
+void BM_BranchAndInterrupt(benchmark::State& state) {
+  run_workload(state, kBranchy);
+}
 
 BENCHMARK(BM_DdaLoop)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BranchAndInterrupt)->Unit(benchmark::kMillisecond);

@@ -27,7 +27,6 @@ inline uint32_t saturate_if(bool on, const AddResult& a) {
 
 }  // namespace detail
 
-
 inline uint32_t alu_fixed_impl(unsigned op, uint32_t x, uint32_t y, Flags& f, bool& writes) {
   using namespace detail;
   using namespace astat;

@@ -18,19 +18,23 @@ void fixed_alu(State& s, const CompiledCompute& c) {
   s.stky = f.stky;
 }
 
-void generic(State& s, const CompiledCompute& c) { execute_compute(s, c.field); }
+void generic(State& s, const CompiledCompute& c) {
+  execute_compute(s, c.field);
+}
 
 ComputeFn fixed_alu_handler(unsigned op) {
   switch (op) {
 #define BDDA_FIXED_OP(n) \
-  case n: return &fixed_alu<n>;
-    BDDA_FIXED_OP(0x01) BDDA_FIXED_OP(0x02) BDDA_FIXED_OP(0x05) BDDA_FIXED_OP(0x06)
-    BDDA_FIXED_OP(0x09) BDDA_FIXED_OP(0x0A) BDDA_FIXED_OP(0x21) BDDA_FIXED_OP(0x22)
-    BDDA_FIXED_OP(0x25) BDDA_FIXED_OP(0x26) BDDA_FIXED_OP(0x29) BDDA_FIXED_OP(0x2A)
-    BDDA_FIXED_OP(0x30) BDDA_FIXED_OP(0x40) BDDA_FIXED_OP(0x41) BDDA_FIXED_OP(0x42)
-    BDDA_FIXED_OP(0x43) BDDA_FIXED_OP(0x61) BDDA_FIXED_OP(0x62) BDDA_FIXED_OP(0x63)
+  case n:                \
+    return &fixed_alu<n>;
+    BDDA_FIXED_OP(0x01)
+    BDDA_FIXED_OP(0x02) BDDA_FIXED_OP(0x05) BDDA_FIXED_OP(0x06) BDDA_FIXED_OP(0x09)
+        BDDA_FIXED_OP(0x0A) BDDA_FIXED_OP(0x21) BDDA_FIXED_OP(0x22) BDDA_FIXED_OP(0x25)
+            BDDA_FIXED_OP(0x26) BDDA_FIXED_OP(0x29) BDDA_FIXED_OP(0x2A) BDDA_FIXED_OP(0x30)
+                BDDA_FIXED_OP(0x40) BDDA_FIXED_OP(0x41) BDDA_FIXED_OP(0x42) BDDA_FIXED_OP(0x43)
+                    BDDA_FIXED_OP(0x61) BDDA_FIXED_OP(0x62) BDDA_FIXED_OP(0x63)
 #undef BDDA_FIXED_OP
-    default: return &generic;
+                        default : return &generic;
   }
 }
 

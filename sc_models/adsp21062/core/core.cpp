@@ -63,6 +63,10 @@ void Core::reset() {
 // Memory
 
 void Core::invalidate_overlapping(int block, uint32_t index32) {
+  // Normal words of group g (4096 words) overlap 48-bit groups 2(g/3) and 2(g/3)+1: nothing to
+  // do unless one of those holds decoded instructions.
+  const uint32_t pair = (index32 >> 12) / 3;
+  if (!((decoded_groups_[block] >> (2 * pair)) & 3u)) return;
   uint32_t w[2];
   const int n = mem_.overlapping48(index32, w);
   for (int k = 0; k < n; ++k) slots_[block * addr::BLOCK_INSTRUCTIONS + w[k]].filled = false;
@@ -823,8 +827,7 @@ void Core::charge_branch_abort() {
 }
 
 void Core::charge_dag_stall() {
-  if (dag_stalled_) return;
-  dag_stalled_ = true;
+  dag_loaded_prev_ = 0;  // at most one stall per instruction
   extra_ += timing::DAG_LOAD_USE_STALL;
 }
 
@@ -888,7 +891,15 @@ void Core::charge_external(uint32_t address, Bus bus, ExternalAccess& a) {
 void Core::fail(const std::string& why, uint64_t word) {
   halted_ = true;
   (void)word;
-  throw Error(s_.pc, current_word_, why);
+  throw Error(s_.pc, word_at(s_.pc), why);
+}
+
+uint64_t Core::word_at(uint32_t pc) const {
+  int blk;
+  uint32_t idx;
+  if (internal_block(pc, blk, idx) && idx < addr::BLOCK_INSTRUCTIONS) return mem_.read48(blk, idx);
+  if (pc >= addr::EXTERNAL_BEGIN) return external_slot_.word;
+  return 0;
 }
 
 const Core::Slot& Core::decoded_slow(uint32_t pc) {
@@ -904,7 +915,6 @@ const Core::Slot& Core::decoded_slow(uint32_t pc) {
   if (index < kSlots) {
     Slot& slot = slots_[index];
     if (!slot.filled) fill(slot, index);
-    current_word_ = slot.word;
     if (!slot.ok) {
       fail(slot.d.valid ? "unsupported compute operation" : "illegal instruction: " + slot.d.reason,
            slot.word);
@@ -915,14 +925,12 @@ const Core::Slot& Core::decoded_slow(uint32_t pc) {
     ExternalAccess a{pc, 0, false, Bus::Fetch, cycle_};
     charge_external(pc, Bus::Fetch, a);
     external_slot_.word = a.data & kWordMask;
-    current_word_ = external_slot_.word;
     external_slot_.d = decode(external_slot_.word);
     external_slot_.cc = compile_compute(external_slot_.d.compute);
     if (!external_slot_.d.valid || !compute_valid(external_slot_.d.compute))
       fail("illegal instruction: " + external_slot_.d.reason, external_slot_.word);
     return external_slot_;
   }
-  current_word_ = 0;
   fail("instruction fetch from an address without program memory", 0);
 }
 
@@ -933,9 +941,10 @@ void Core::fill(Slot& slot, uint32_t index) {
   slot.ok = slot.d.valid && compute_valid(slot.d.compute);
   slot.cc = compile_compute(slot.d.compute);
   slot.filled = true;
+  decoded_groups_[blk] |= 1u << ((index - uint32_t(blk) * addr::BLOCK_INSTRUCTIONS) >> 12);
 }
 
-bool Core::condition(unsigned code) const {
+bool Core::condition_slow(unsigned code) const {
   const uint32_t a = s_.astat;
   bool t;
   switch (code & 0xF) {

@@ -136,20 +136,24 @@ class Core {
   const Slot& decoded(uint32_t pc) {
     const uint32_t index = pc - addr::INTERNAL_BEGIN;
     if (index < addr::BLOCK_INSTRUCTIONS && slots_[index].filled && slots_[index].ok) {
-      current_word_ = slots_[index].word;
       return slots_[index];
     }
     return decoded_slow(pc);
   }
   const Slot& decoded_slow(uint32_t pc);
   void fill(Slot& slot, uint32_t index);
+  uint64_t word_at(uint32_t pc) const;
   void invalidate_overlapping(int block, uint32_t index32);
 
   // Execution of one instruction; see core.cpp.
   void step();
   void execute_form(const Decoded& d, const CompiledCompute& cc);
   void jump_modifiers(const Decoded& d);
-  bool condition(unsigned code) const;
+  bool condition(unsigned code) const {
+    if (code == 31) return true;
+    return condition_slow(code);
+  }
+  bool condition_slow(unsigned code) const;
   [[noreturn]] void fail(const std::string& why, uint64_t word);
 
   // Data moves.
@@ -207,6 +211,7 @@ class Core {
   State s_;
   InternalMemory mem_;
   std::vector<Slot> slots_;
+  std::array<uint32_t, 2> decoded_groups_{};  // bit per 4096-instruction group with decoded slots
 
   uint64_t cycle_ = 0;
   uint64_t instret_ = 0;
@@ -219,7 +224,6 @@ class Core {
   int dm_block_ = -1, pm_block_ = -1;  // internal block used by this instruction's data
   bool dm_access_ = false, pm_access_ = false;
   uint64_t dag_loaded_ = 0, dag_loaded_prev_ = 0;  // bit per I/M/L/B register (ureg 0x10-0x4F)
-  bool dag_stalled_ = false;
 
   // Delayed branch.
   int delay_count_ = 0;
@@ -250,7 +254,6 @@ class Core {
   std::array<std::array<bool, 2>, 16> cache_valid_{};
   std::array<uint8_t, 16> cache_lru_{};
 
-  uint64_t current_word_ = 0;
   Slot external_slot_;
   CommitHook* hook_ = nullptr;
   std::vector<MemWrite> mem_log_;

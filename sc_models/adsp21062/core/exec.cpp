@@ -298,7 +298,6 @@ void Core::jump_modifiers(const Decoded& d) {
   dm_access_ = pm_access_ = false;
   dag_loaded_prev_ = dag_loaded_;
   dag_loaded_ = 0;
-  dag_stalled_ = false;
   if (pc == loop_test_pc_) {
     const LoopEntry& e = s_.loop_stack[s_.loop_sp - 1];
     loop_cond_ = e.type == 0 && condition(e.term);  // flags as seen by e-2
@@ -322,9 +321,8 @@ uint64_t Core::run(uint64_t max_cycles) {
   if (halted_) return 0;
   while (cycle_ < limit) {
     // Fast path: nothing pending, no trace.
-    if (__builtin_expect(cycle_ < next_event_ && !irq_hold_ && !(s_.irptl & s_.imask) && !idle_ &&
-                             !hook_,
-                         1)) {
+    if (__builtin_expect(
+            cycle_ < next_event_ && !irq_hold_ && !(s_.irptl & s_.imask) && !idle_ && !hook_, 1)) {
       step();
       continue;
     }
@@ -352,7 +350,7 @@ uint64_t Core::run(uint64_t max_cycles) {
       const uint32_t pc = s_.pc;
       mem_log_.clear();
       step();
-      emit_commit(before, pc, current_word_, at, -1);
+      emit_commit(before, pc, word_at(pc), at, -1);
     }
   }
   return cycle_ - start;
