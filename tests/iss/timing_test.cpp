@@ -256,3 +256,23 @@ TEST(Timing, InterruptsWaitForDelaySlots) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Timing, VectorInterruptFromAnotherMasterTakesSixCycles) {
+  std::vector<u64> p = {bit(0, S_IMASK, 1u << 5), bit(0, S_MODE1, 1u << 12)};
+  p.resize(40, NOP);
+  Machine m(p);
+  m.load(0x20300, {inc(0), ret(true)});
+  Recorder rec;
+  m.core.set_commit_hook(&rec);
+  m.core.run(10);
+  const uint64_t written = m.core.cycle();
+  m.core.write_virpt_external(0x20300);
+  m.core.run(20);
+  EXPECT_EQ(rec.first_at(0x20300), written + iss::timing::VIRPT_LATENCY);
+  EXPECT_EQ(m.r(0), 1u);
+  EXPECT_EQ(m.s().status_sp, 0);  // pushed at entry, popped by RTI [U-7.7.2]
+}
+
+}  // namespace

@@ -194,7 +194,8 @@ void Core::mem_write(uint32_t address, bool pm, uint64_t v, uint8_t code) {
     const uint32_t value = uint32_t(v >> 8);
     if (address == IopRegisters::SYSTAT) return;  // read-only
     s_.iop.reg[address] = value;
-    if (address == IopRegisters::VIRPT) latch(irq::VIRPTI);  // writing VIRPT interrupts [U-7.7.2]
+    // A processor writing its own VIRPT is ignored as an interrupt [U-7.7.2]; other bus masters
+    // use write_virpt_external().
     return;
   }
   if (address >= 0x80000) {
@@ -569,6 +570,14 @@ void Core::raise_irq(int pin) {
   recompute_next_event();
 }
 
+void Core::write_virpt_external(uint32_t value) {
+  // Ignored while a vector interrupt is in service; a pending one takes the new vector.
+  if (s_.imaskp & (1u << irq::VIRPTI)) return;
+  s_.iop.reg[IopRegisters::VIRPT] = value;
+  pin_latch_at_[3] = cycle_ + timing::VIRPT_LATENCY - timing::INTERRUPT_ENTRY_CYCLES;
+  recompute_next_event();
+}
+
 void Core::set_irq_level(int pin, bool asserted) {
   if (pin < 0 || pin > 2) return;
   const bool rising = asserted && !pin_level_[pin];
@@ -601,8 +610,8 @@ void Core::process_events() {
     timer_prev_zero_ = timer_zero_ + k * period;
     timer_zero_ = timer_prev_zero_ + period;
   }
-  static constexpr int pin_bit[3] = {irq::IRQ0I, irq::IRQ1I, irq::IRQ2I};
-  for (int p = 0; p < 3; ++p) {
+  static constexpr int pin_bit[4] = {irq::IRQ0I, irq::IRQ1I, irq::IRQ2I, irq::VIRPTI};
+  for (int p = 0; p < 4; ++p) {
     if (pin_latch_at_[p] && cycle_ >= pin_latch_at_[p]) {
       latch(pin_bit[p]);
       pin_latch_at_[p] = 0;

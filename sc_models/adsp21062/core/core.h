@@ -15,6 +15,7 @@
 //                                    // calls this when it wakes the core from an outside event)
 //   core.raise_irq(0..2);            // edge on IRQ0..2 (latched after the pin synchroniser)
 //   core.set_irq_level(pin, level);  // level-sensitive pins (MODE2.IRQxE = 0)
+//   core.write_virpt_external(v);    // a host / other master writes VIRPT (vector interrupt)
 //   core.set_flag_input(n, level);   // FLAG0..3 inputs
 //   core.cycle();                    // cycles since construction
 //   core.idle();                     // true while the core sits in IDLE
@@ -102,6 +103,8 @@ class Core {
 
   void raise_irq(int pin);
   void set_irq_level(int pin, bool asserted);
+  // Another bus master (host, second DSP) writes this core's VIRPT register.
+  void write_virpt_external(uint32_t value);
   void set_flag_input(int flag, bool level);
 
   uint64_t cycle() const { return cycle_; }
@@ -245,7 +248,7 @@ class Core {
   uint64_t timer_prev_zero_ = UINT64_MAX;
 
   // Pins.
-  std::array<uint64_t, 3> pin_latch_at_{};  // cycle at which a raised edge latches (0 = none)
+  std::array<uint64_t, 4> pin_latch_at_{};  // IRQ0-2 / VIRPT latch cycle (0 = none)
   std::array<bool, 3> pin_level_{};
   uint64_t next_event_ = UINT64_MAX;
 

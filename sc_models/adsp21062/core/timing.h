@@ -38,6 +38,9 @@ constexpr uint32_t INTERRUPT_ENTRY_CYCLES = 2;
 // External IRQ pins pass a one-cycle synchroniser before they are latched in IRPTL; internal
 // sources (timer, IRPTL writes) do not (sharc.md §7.3 [MEM low]).
 constexpr uint32_t IRQ_PIN_SYNC_CYCLES = 1;
+// Vector interrupt written by another bus master: at least six cycles until the first
+// instruction of its routine, five of them NOPs (CONFIRMED [U-7.7.2]).
+constexpr uint32_t VIRPT_LATENCY = 6;
 // RTI non-delayed: 3 cycles, i.e. the ordinary branch abort (sharc.md §9.2 [MEM]).
 // IDLE wake-up: the interrupt is taken at once, with the ordinary entry cost ([MEM]).
 constexpr uint32_t IDLE_WAKEUP_EXTRA = 0;
