@@ -22,20 +22,80 @@ void generic(State& s, const CompiledCompute& c) {
   execute_compute(s, c.field);
 }
 
+// Hand-specialised add/subtract family (Rx + Ry, Rx - Ry, Rx + 1, Rx - 1): the same results and
+// flags as alu_fixed_impl (sharc.md §3.5) with fewer operations; ALUSAT takes the general path.
+template <unsigned OP>
+void fast_add(State& s, const CompiledCompute& c) {
+  if (s.mode1 & mode1::ALUSAT) return fixed_alu<OP>(s, c);
+  const uint32_t x = s.rf(c.rx);
+  uint32_t y = 0xFFFFFFFFu, cin = 0;  // 0x2A: Rx - 1
+  if (OP == 0x01) y = s.rf(c.ry);
+  if (OP == 0x02) {
+    y = ~s.rf(c.ry);
+    cin = 1;
+  }
+  if (OP == 0x29) y = 1;
+  const uint64_t sum = uint64_t(x) + y + cin;
+  const uint32_t r = uint32_t(sum);
+  const uint32_t ov = ((x ^ r) & (y ^ r)) >> 31;
+  const uint32_t carry = uint32_t(sum >> 32);
+  s.astat = (s.astat & ~astat::ALU_FLAGS) | (r == 0 ? astat::AZ : 0u) | ((r >> 31) << 2) |
+            (ov << 1) | (carry << 3);
+  s.stky |= ov << 2;  // AOS
+  s.set_rf(c.rn, r);
+}
+
+// Logic operations and PASS: AZ and AN only.
+template <unsigned OP>
+void fast_logic(State& s, const CompiledCompute& c) {
+  const uint32_t x = s.rf(c.rx), y = s.rf(c.ry);
+  uint32_t r = x;  // 0x21 PASS
+  if (OP == 0x40) r = x & y;
+  if (OP == 0x41) r = x | y;
+  if (OP == 0x42) r = x ^ y;
+  s.astat = (s.astat & ~astat::ALU_FLAGS) | (r == 0 ? astat::AZ : 0u) | ((r >> 31) << 2);
+  s.set_rf(c.rn, r);
+}
+
+// COMP(Rx, Ry): AZ equal, AN less (signed), CACC shifted with "greater" in bit 31.
+void fast_comp(State& s, const CompiledCompute& c) {
+  const int32_t a = int32_t(s.rf(c.rx)), b = int32_t(s.rf(c.ry));
+  const uint32_t cacc = ((s.astat >> 1) & 0x7F000000u) | (a > b ? 0x80000000u : 0u);
+  s.astat = (s.astat & ~(astat::ALU_FLAGS | 0xFF000000u)) | cacc | (a == b ? astat::AZ : 0u) |
+            (a < b ? astat::AN : 0u);
+}
+
 ComputeFn fixed_alu_handler(unsigned op) {
   switch (op) {
+    case 0x01:
+      return &fast_add<0x01>;
+    case 0x02:
+      return &fast_add<0x02>;
+    case 0x29:
+      return &fast_add<0x29>;
+    case 0x2A:
+      return &fast_add<0x2A>;
+    case 0x21:
+      return &fast_logic<0x21>;
+    case 0x40:
+      return &fast_logic<0x40>;
+    case 0x41:
+      return &fast_logic<0x41>;
+    case 0x42:
+      return &fast_logic<0x42>;
+    case 0x0A:
+      return &fast_comp;
 #define BDDA_FIXED_OP(n) \
   case n:                \
     return &fixed_alu<n>;
-    BDDA_FIXED_OP(0x01)
-    BDDA_FIXED_OP(0x02)
-    BDDA_FIXED_OP(0x05) BDDA_FIXED_OP(0x06) BDDA_FIXED_OP(0x09) BDDA_FIXED_OP(0x0A)
-        BDDA_FIXED_OP(0x21) BDDA_FIXED_OP(0x22) BDDA_FIXED_OP(0x25) BDDA_FIXED_OP(0x26)
-            BDDA_FIXED_OP(0x29) BDDA_FIXED_OP(0x2A) BDDA_FIXED_OP(0x30) BDDA_FIXED_OP(0x40)
-                BDDA_FIXED_OP(0x41) BDDA_FIXED_OP(0x42) BDDA_FIXED_OP(0x43) BDDA_FIXED_OP(0x61)
-                    BDDA_FIXED_OP(0x62) BDDA_FIXED_OP(0x63)
+
+      BDDA_FIXED_OP(0x05)
+      BDDA_FIXED_OP(0x06)
+      BDDA_FIXED_OP(0x09) BDDA_FIXED_OP(0x22) BDDA_FIXED_OP(0x25) BDDA_FIXED_OP(0x26)
+          BDDA_FIXED_OP(0x30) BDDA_FIXED_OP(0x43) BDDA_FIXED_OP(0x61) BDDA_FIXED_OP(0x62)
+              BDDA_FIXED_OP(0x63)
 #undef BDDA_FIXED_OP
-                        default : return &generic;
+                  default : return &generic;
   }
 }
 

@@ -7,26 +7,10 @@
 #include <cstdio>
 
 #include "adsp21062/core/compute.h"
+#include "adsp21062/core/core_hot.h"
 #include "adsp21062/core/timing.h"
 
 namespace bdda::sharc::iss {
-namespace {
-
-std::string hex(uint64_t v, int digits) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "0x%0*llX", digits, static_cast<unsigned long long>(v));
-  return buf;
-}
-
-uint32_t bit_reverse(uint32_t v, int bits) {
-  uint32_t r = 0;
-  for (int k = 0; k < bits; ++k) r |= ((v >> k) & 1u) << (bits - 1 - k);
-  return r;
-}
-
-constexpr uint8_t UREG_PX = 0xDB;
-
-}  // namespace
 
 Error::Error(uint32_t pc, uint64_t word, const std::string& what)
     : std::runtime_error("SHARC core stopped at PC " + hex(pc, 5) + " (word " + hex(word, 12) +
@@ -34,7 +18,7 @@ Error::Error(uint32_t pc, uint64_t word, const std::string& what)
       pc_(pc),
       word_(word) {}
 
-Core::Core(ExternalPort& port) : port_(port), slots_(kSlots) {
+Core::Core(ExternalPort& port) : port_(port), slots_(kSlots), slot_base_(slots_.data()) {
   reset();
 }
 
@@ -51,7 +35,8 @@ void Core::reset() {
   timer_prev_zero_ = UINT64_MAX;
   pin_latch_at_ = {};
   pin_level_ = {};
-  dag_loaded_ = dag_loaded_prev_ = 0;
+  dag_loaded_ = 0;
+  dag_load_at_ = 0;
   cache_valid_ = {};
   cache_lru_ = {};
   refresh_loop_cache();
@@ -69,7 +54,7 @@ void Core::invalidate_overlapping(int block, uint32_t index32) {
   if (!((decoded_groups_[block] >> (2 * pair)) & 3u)) return;
   uint32_t w[2];
   const int n = mem_.overlapping48(index32, w);
-  for (int k = 0; k < n; ++k) slots_[block * addr::BLOCK_INSTRUCTIONS + w[k]].filled = false;
+  for (int k = 0; k < n; ++k) invalidate_slot(block * addr::BLOCK_INSTRUCTIONS + w[k]);
 }
 
 void Core::write_pm48(uint32_t address, uint64_t word) {
@@ -77,7 +62,7 @@ void Core::write_pm48(uint32_t address, uint64_t word) {
   uint32_t idx;
   if (internal_block(address, blk, idx) && idx < addr::BLOCK_INSTRUCTIONS) {
     mem_.write48(blk, idx, word & kWordMask);
-    slots_[blk * addr::BLOCK_INSTRUCTIONS + idx].filled = false;
+    invalidate_slot(blk * addr::BLOCK_INSTRUCTIONS + idx);
     return;
   }
   if (address >= addr::EXTERNAL_BEGIN) {
@@ -130,138 +115,8 @@ uint32_t Core::read_dm32(uint32_t address) {
   throw Error(address, 0, "no 32-bit memory at this address");
 }
 
-// A data read as the executing instruction does it. Returns the value in register layout
-// (32-bit data in bits 39..8; 40-bit data when the block is in extended-word mode).
-uint64_t Core::mem_read(uint32_t address, bool pm, bool wide48, uint8_t code) {
-  int blk;
-  uint32_t idx;
-  (pm ? pm_access_ : dm_access_) = true;
-  if (internal_block(address, blk, idx)) {
-    (pm ? pm_block_ : dm_block_) = blk;
-    const bool imdw = (s_.iop.reg[IopRegisters::SYSCON] >> (8 + blk)) & 1;
-    if (wide48 || (imdw && code < 0x10)) {
-      if (idx >= addr::BLOCK_INSTRUCTIONS) fail("48-bit access beyond the block", address);
-      const uint64_t w = mem_.read48(blk, idx);
-      return wide48 ? w : (w >> 8);
-    }
-    return uint64_t(mem_.read32(blk, idx)) << 8;
-  }
-  (pm ? pm_block_ : dm_block_) = -1;
-  if (short_block(address, blk, idx)) {
-    const uint16_t h = mem_.read16(blk, idx);
-    const uint32_t v = (s_.mode1 & mode1::SSE) ? uint32_t(int32_t(int16_t(h))) : h;
-    return uint64_t(v) << 8;
-  }
-  if (address < addr::IOP_END) {
-    extra_ += timing::IOP_ACCESS_EXTRA;
-    return uint64_t(s_.iop.reg[address]) << 8;
-  }
-  if (address >= 0x80000) {
-    ExternalAccess a{address, 0, false, pm ? Bus::Pm : Bus::Dm, cycle_ + extra_};
-    charge_external(address, a.bus, a);
-    return wide48 ? (a.data & kWordMask) : (uint64_t(uint32_t(a.data)) << 8);
-  }
-  fail("data read from unmapped address " + hex(address, 8), address);
-}
-
-void Core::mem_write(uint32_t address, bool pm, uint64_t v, uint8_t code) {
-  int blk;
-  uint32_t idx;
-  const bool wide48 = pm && code == UREG_PX;
-  (pm ? pm_access_ : dm_access_) = true;
-  if (hook_) mem_log_.push_back({address, wide48 ? v : uint64_t(uint32_t(v >> 8)), wide48});
-  if (internal_block(address, blk, idx)) {
-    (pm ? pm_block_ : dm_block_) = blk;
-    const bool imdw = (s_.iop.reg[IopRegisters::SYSCON] >> (8 + blk)) & 1;
-    if (wide48 || (imdw && code < 0x10)) {
-      if (idx >= addr::BLOCK_INSTRUCTIONS) fail("48-bit access beyond the block", address);
-      mem_.write48(blk, idx, wide48 ? v : (v << 8));
-      slots_[blk * addr::BLOCK_INSTRUCTIONS + idx].filled = false;
-    } else {
-      mem_.write32(blk, idx, uint32_t(v >> 8));
-      invalidate_overlapping(blk, idx);
-    }
-    return;
-  }
-  (pm ? pm_block_ : dm_block_) = -1;
-  if (short_block(address, blk, idx)) {
-    mem_.write16(blk, idx, uint16_t(v >> 8));
-    invalidate_overlapping(blk, idx >> 1);
-    return;
-  }
-  if (address < addr::IOP_END) {
-    extra_ += timing::IOP_ACCESS_EXTRA;
-    const uint32_t value = uint32_t(v >> 8);
-    if (address == IopRegisters::SYSTAT) return;  // read-only
-    s_.iop.reg[address] = value;
-    // A processor writing its own VIRPT is ignored as an interrupt [U-7.7.2]; other bus masters
-    // use write_virpt_external().
-    return;
-  }
-  if (address >= 0x80000) {
-    ExternalAccess a{address, wide48 ? v : uint32_t(v >> 8), true, pm ? Bus::Pm : Bus::Dm,
-                     cycle_ + extra_};
-    charge_external(address, a.bus, a);
-    return;
-  }
-  fail("data write to unmapped address " + hex(address, 8), address);
-}
-
 // ---------------------------------------------------------------------------------------------
 // DAGs (sharc.md §5)
-
-int32_t Core::m_value(int mreg) const {
-  return int32_t(s_.dag.m[mreg]);
-}
-
-uint32_t Core::post_modify(int ireg, int32_t modify) {
-  Dags& g = s_.dag;
-  int64_t n = int64_t(g.i[ireg]) + modify;
-  const uint32_t len = g.l[ireg];
-  if (len != 0) {  // circular buffer B .. B+L-1 (wrap when I >= B+L or I < B)
-    const int64_t base = g.b[ireg];
-    bool wrapped = false;
-    if (modify >= 0 && n >= base + len) {
-      n -= len;
-      wrapped = true;
-    } else if (modify < 0 && n < base) {
-      n += len;
-      wrapped = true;
-    }
-    if (wrapped && ireg == 7) {
-      s_.stky |= stky::CB7S;
-      latch(irq::CB7I);
-    }
-    if (wrapped && ireg == 15) {
-      s_.stky |= stky::CB15S;
-      latch(irq::CB15I);
-    }
-  }
-  g.i[ireg] = ireg >= 8 ? uint32_t(n) & 0xFFFFFFu : uint32_t(n);
-  return g.i[ireg];
-}
-
-void Core::note_dag_use(int ireg, int mreg) {
-  uint64_t mask = (1ull << ireg) | (1ull << (32 + ireg)) | (1ull << (48 + ireg));
-  if (mreg >= 0) mask |= 1ull << (16 + mreg);
-  if (dag_loaded_prev_ & mask) charge_dag_stall();
-}
-
-void Core::note_dag_load(uint8_t code) {
-  if (code >= 0x10 && code < 0x50) {
-    dag_loaded_ |= 1ull << (code - 0x10);
-    if (code >= 0x40) dag_loaded_ |= 1ull << (code - 0x40);  // B write loads I too
-  }
-}
-
-// Address of a DAG access. `pre`: I + modify, no update; else I, then I += modify (circular).
-uint32_t Core::dag_address(int ireg, int32_t modify, bool pre, bool update) {
-  uint32_t a = pre ? s_.dag.i[ireg] + uint32_t(modify) : s_.dag.i[ireg];
-  if (!pre && update) post_modify(ireg, modify);
-  if (ireg == 0 && (s_.mode1 & mode1::BR0)) a = bit_reverse(a, 32);
-  if (ireg == 8 && (s_.mode1 & mode1::BR8)) a = bit_reverse(a & 0xFFFFFFu, 24);
-  return ireg >= 8 ? a & 0xFFFFFFu : a;
-}
 
 // ---------------------------------------------------------------------------------------------
 // Universal registers (sharc.md §4). Values in register layout: R registers 40 bits, 32-bit
@@ -455,7 +310,7 @@ void Core::write_sysreg_by_sreg(unsigned sreg, uint32_t v) {
       return;
     case 0x9:
       s_.irptl = v;
-      irq_hold_ = timing::SYSREG_EFFECT_LATENCY;
+      hold_interrupts();
       return;
     case 0xA:
       write_mode2(v);
@@ -472,7 +327,7 @@ void Core::write_sysreg_by_sreg(unsigned sreg, uint32_t v) {
     }
     case 0xD:
       s_.imask = v | (1u << irq::RSTI);
-      irq_hold_ = timing::SYSREG_EFFECT_LATENCY;
+      hold_interrupts();
       return;
     case 0xE:
       s_.stky = v;
@@ -480,7 +335,7 @@ void Core::write_sysreg_by_sreg(unsigned sreg, uint32_t v) {
       return;
     case 0xF:
       s_.imaskp = v;
-      irq_hold_ = timing::SYSREG_EFFECT_LATENCY;
+      hold_interrupts();
       return;
     default:
       fail("unsupported system register " + hex(sreg, 1), sreg);
@@ -491,7 +346,7 @@ void Core::write_mode1(uint32_t v) {
   s_.mode1 = v;
   pending_banks_ = v;
   bank_delay_ = int(timing::SYSREG_EFFECT_LATENCY) + 1;  // counted down after this instruction
-  irq_hold_ = timing::SYSREG_EFFECT_LATENCY;
+  hold_interrupts();
 }
 
 void Core::apply_banks(uint32_t m) {
@@ -551,7 +406,7 @@ void Core::write_mode2(uint32_t v) {
     timer_zero_ = cycle_ + timing::TIMER_START_LATENCY + s_.timer.tcount - 1;
     timer_prev_zero_ = UINT64_MAX;
   }
-  irq_hold_ = timing::SYSREG_EFFECT_LATENCY;
+  hold_interrupts();
   recompute_next_event();
 }
 
@@ -562,6 +417,7 @@ void Core::latch(int bit) {
   // While an interrupt is in service its IRPTL bit is held clear [H26-LATCH].
   if (s_.imaskp & (1u << bit)) return;
   s_.irptl |= 1u << bit;
+  attention();
 }
 
 void Core::raise_irq(int pin) {
@@ -598,7 +454,8 @@ void Core::recompute_next_event() {
   uint64_t next = timer_on_ ? timer_zero_ + 1 : UINT64_MAX;
   for (uint64_t at : pin_latch_at_)
     if (at && at < next) next = at;
-  next_event_ = next;
+  real_next_event_ = next;
+  next_event_ = attention_ ? 0 : next;
 }
 
 void Core::process_events() {
@@ -643,6 +500,7 @@ void Core::take_interrupt(int bit) {
                              : irq::VECTOR_BASE + irq::VECTOR_STRIDE * uint32_t(bit);
   const bool woke = idle_;
   idle_ = false;
+  attention();  // another interrupt may be pending behind this one
   // Entry aborts the two instructions in fetch/decode (timing.h INTERRUPT_ENTRY_CYCLES).
   cycle_ += timing::INTERRUPT_ENTRY_CYCLES + (woke ? timing::IDLE_WAKEUP_EXTRA : 0);
   if (hook_) emit_commit(before, before.pc, 0, start, bit);
@@ -690,6 +548,7 @@ void Core::push_status() {
 void Core::pop_status() {
   if (s_.status_sp == 0) return;
   const State::StatusEntry e = s_.status_stack[--s_.status_sp];
+  attention();  // MODE1 (IRPTEN, NESTM) restored
   s_.astat = e.astat;
   s_.mode1 = e.mode1;
   bank_delay_ = 0;
@@ -738,36 +597,6 @@ void Core::start_loop(uint32_t end, unsigned term, uint32_t count, bool counter)
   extra_ += timing::DO_SETUP_EXTRA;
 }
 
-// After the instruction at `pc` completed with sequential flow.
-void Core::loop_end_checks(uint32_t pc) {
-  if (pc == loop_test_pc_) {
-    LoopEntry& e = s_.loop_stack[s_.loop_sp - 1];
-    bool done;
-    if (e.type != 0) {
-      uint32_t& c = s_.lcntr_stack[s_.loop_sp - 1];
-      done = c == 1;
-      if (!done) --c;
-    } else {
-      done = e.term != 31 && loop_cond_;
-    }
-    if (done) {
-      // Short counter loops: the sequencer fills up to three fetch slots (timing.h).
-      if (e.type != 0) extra_ += timing::short_loop_extra(e.length, e.count);
-      pop_pc();
-      pop_loop();
-    } else {
-      e.back = true;
-    }
-  }
-  if (pc == loop_end_pc_ && s_.loop_sp) {
-    LoopEntry& e = s_.loop_stack[s_.loop_sp - 1];
-    if (e.back) {
-      e.back = false;
-      next_pc_ = s_.pcstkp ? s_.pc_stack[s_.pcstkp - 1] : pc + 1;
-    }
-  }
-}
-
 void Core::stack_ops(unsigned bits) {
   if (bits & 0x40) {  // PUSH LOOP: new empty loop entry, counter = LCNTR
     if (s_.loop_sp >= LOOP_STACK_DEPTH) {
@@ -793,18 +622,6 @@ void Core::stack_ops(unsigned bits) {
 // ---------------------------------------------------------------------------------------------
 // Sequencer: branches
 
-void Core::branch(uint32_t target, bool delayed, bool is_call, uint32_t pc) {
-  // CALL pushes n+1, CALL (DB) n+3 (sharc.md §6.3, [U-3-11]).
-  if (is_call) push_pc(delayed ? pc + 3 : pc + 1);
-  if (delayed) {
-    delay_target_ = target & 0xFFFFFFu;
-    delay_count_ = int(timing::DELAY_SLOTS) + 1;
-  } else {
-    next_pc_ = target & 0xFFFFFFu;
-    charge_branch_abort();
-  }
-}
-
 void Core::do_return(bool rti, bool delayed) {
   const uint32_t target = pop_pc();
   if (rti && s_.imaskp) {
@@ -817,7 +634,7 @@ void Core::do_return(bool rti, bool delayed) {
       const int pin = pin_of_bit[bit];
       if (pin_level_[pin] && !((s_.mode2 >> pin) & 1)) raise_irq(pin);
     }
-    irq_hold_ = timing::SYSREG_EFFECT_LATENCY;
+    hold_interrupts();
   }
   if (delayed) {
     delay_target_ = target;
@@ -830,60 +647,6 @@ void Core::do_return(bool rti, bool delayed) {
 
 // ---------------------------------------------------------------------------------------------
 // Timing rules (timing.h)
-
-void Core::charge_branch_abort() {
-  extra_ += timing::BRANCH_ABORT_CYCLES;
-}
-
-void Core::charge_dag_stall() {
-  dag_loaded_prev_ = 0;  // at most one stall per instruction
-  extra_ += timing::DAG_LOAD_USE_STALL;
-}
-
-// The instruction fetched while `pc` executes: two slots ahead in program order.
-uint32_t Core::fetch_address_during(uint32_t pc) const {
-  if (delay_count_ == 2) return delay_target_;
-  if (delay_count_ == 1) return delay_target_ + 1;
-  if (s_.loop_sp) {
-    const LoopEntry& e = s_.loop_stack[s_.loop_sp - 1];
-    const uint32_t top = s_.pcstkp ? s_.pc_stack[s_.pcstkp - 1] : 0;
-    if (e.back && e.length >= 3 && pc == e.end - 1) return top;
-    if (e.back && e.length >= 3 && pc == e.end) return top + 1;
-  }
-  return pc + 2;
-}
-
-bool Core::cache_lookup_fill(uint32_t fa) {
-  if (s_.mode2 & mode2::CADIS) return false;
-  const unsigned set = fa & (timing::CACHE_SETS - 1);
-  for (int w = 0; w < timing::CACHE_WAYS; ++w) {
-    if (cache_valid_[set][w] && cache_tag_[set][w] == fa) {
-      cache_lru_[set] = uint8_t(1 - w);  // the other way is now least recently used
-      return true;
-    }
-  }
-  if (!(s_.mode2 & mode2::CAFRZ)) {
-    const int w = cache_lru_[set];
-    cache_tag_[set][w] = fa;
-    cache_valid_[set][w] = true;
-    cache_lru_[set] = uint8_t(1 - w);
-  }
-  return false;
-}
-
-void Core::charge_memory_conflicts(uint32_t pc) {
-  const uint32_t fa = fetch_address_during(pc);
-  int fetch_block = -1;
-  uint32_t idx;
-  internal_block(fa, fetch_block, idx);
-  bool fetch_conflict = false;
-  if (pm_access_) fetch_conflict = true;  // PM data and the fetch share the PM bus
-  if (dm_access_ && dm_block_ >= 0) {
-    if (pm_access_ && pm_block_ == dm_block_) extra_ += timing::BLOCK_CONFLICT_CYCLES;
-    if (!pm_access_ && fetch_block == dm_block_) fetch_conflict = true;
-  }
-  if (fetch_conflict && !cache_lookup_fill(fa)) extra_ += timing::CACHE_MISS_CYCLES;
-}
 
 void Core::charge_external(uint32_t address, Bus bus, ExternalAccess& a) {
   a.bus = bus;
@@ -950,56 +713,8 @@ void Core::fill(Slot& slot, uint32_t index) {
   slot.ok = slot.d.valid && compute_valid(slot.d.compute);
   slot.cc = compile_compute(slot.d.compute);
   slot.filled = true;
+  slot.ready = slot.ok;
   decoded_groups_[blk] |= 1u << ((index - uint32_t(blk) * addr::BLOCK_INSTRUCTIONS) >> 12);
-}
-
-bool Core::condition_slow(unsigned code) const {
-  const uint32_t a = s_.astat;
-  bool t;
-  switch (code & 0xF) {
-    case 0:
-      t = a & astat::AZ;
-      break;
-    case 1:
-      t = !(a & astat::AZ) && (a & astat::AN);
-      break;
-    case 2:
-      t = (a & astat::AZ) || (a & astat::AN);
-      break;
-    case 3:
-      t = a & astat::AC;
-      break;
-    case 4:
-      t = a & astat::AV;
-      break;
-    case 5:
-      t = a & astat::MV;
-      break;
-    case 6:
-      t = a & astat::MN;
-      break;
-    case 7:
-      t = a & astat::SV;
-      break;
-    case 8:
-      t = a & astat::SZ;
-      break;
-    case 9:
-    case 10:
-    case 11:
-    case 12:
-      t = (a >> (19 + (code & 0xF) - 9)) & 1;
-      break;
-    case 13:
-      t = a & astat::BTF;
-      break;
-    case 14:
-      t = false;
-      break;  // BM: single-processor system, never bus master
-    default:  // 15 = NOT LCE, 31 = TRUE
-      return code == 31 ? true : s_.curlcntr() != 1;
-  }
-  return code >= 16 ? !t : t;
 }
 
 // ---------------------------------------------------------------------------------------------

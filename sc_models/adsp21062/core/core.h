@@ -131,6 +131,7 @@ class Core {
   struct Slot {
     bool filled = false;
     bool ok = false;
+    bool ready = false;  // filled && ok
     uint64_t word = 0;
     CompiledCompute cc;
     Decoded d;
@@ -138,15 +139,14 @@ class Core {
   static constexpr uint32_t kSlots = 2 * addr::BLOCK_INSTRUCTIONS;
   const Slot& decoded(uint32_t pc) {
     const uint32_t index = pc - addr::INTERNAL_BEGIN;
-    if (index < addr::BLOCK_INSTRUCTIONS && slots_[index].filled && slots_[index].ok) {
-      return slots_[index];
-    }
+    if (index < addr::BLOCK_INSTRUCTIONS && slot_base_[index].ready) return slot_base_[index];
     return decoded_slow(pc);
   }
   const Slot& decoded_slow(uint32_t pc);
   void fill(Slot& slot, uint32_t index);
   uint64_t word_at(uint32_t pc) const;
   void invalidate_overlapping(int block, uint32_t index32);
+  void invalidate_slot(uint32_t index) { slots_[index].filled = slots_[index].ready = false; }
 
   // Execution of one instruction; see core.cpp.
   void step();
@@ -198,12 +198,22 @@ class Core {
   int acceptable_interrupt() const;
   void take_interrupt(int bit);
   void recompute_next_event();
+  // Make the interpreter loop look at interrupts/events at the next instruction boundary.
+  void attention() {
+    attention_ = true;
+    next_event_ = 0;
+  }
+  void hold_interrupts();
+  bool service(uint64_t limit);
+  void traced_step();
   uint32_t fetch_address_during(uint32_t pc) const;
 
   // Timing rules (timing.h), one function each.
   void charge_branch_abort();
   void charge_dag_stall();
   void charge_memory_conflicts(uint32_t pc);
+  void begin_data() { dm_access_ = pm_access_ = false; }
+  void end_data(uint32_t pc) { charge_memory_conflicts(pc); }
   void charge_external(uint32_t address, Bus bus, ExternalAccess& a);
   bool cache_lookup_fill(uint32_t fetch_address);
 
@@ -214,6 +224,7 @@ class Core {
   State s_;
   InternalMemory mem_;
   std::vector<Slot> slots_;
+  Slot* slot_base_ = nullptr;
   std::array<uint32_t, 2> decoded_groups_{};  // bit per 4096-instruction group with decoded slots
 
   uint64_t cycle_ = 0;
@@ -226,7 +237,8 @@ class Core {
   uint32_t extra_ = 0;
   int dm_block_ = -1, pm_block_ = -1;  // internal block used by this instruction's data
   bool dm_access_ = false, pm_access_ = false;
-  uint64_t dag_loaded_ = 0, dag_loaded_prev_ = 0;  // bit per I/M/L/B register (ureg 0x10-0x4F)
+  // DAG registers loaded by instruction number dag_load_at_ (bit per ureg 0x10-0x4F).
+  uint64_t dag_loaded_ = 0, dag_load_at_ = 0;
 
   // Delayed branch.
   int delay_count_ = 0;
@@ -250,7 +262,9 @@ class Core {
   // Pins.
   std::array<uint64_t, 4> pin_latch_at_{};  // IRQ0-2 / VIRPT latch cycle (0 = none)
   std::array<bool, 3> pin_level_{};
-  uint64_t next_event_ = UINT64_MAX;
+  uint64_t next_event_ = UINT64_MAX;       // 0 while attention_ is set
+  uint64_t real_next_event_ = UINT64_MAX;  // next timer expiry or pin latch
+  bool attention_ = false;
 
   // Instruction cache: tags per set and way, LRU way per set.
   std::array<std::array<uint32_t, 2>, 16> cache_tag_{};

@@ -3,19 +3,13 @@
 // before the compute runs and loaded registers are written after it (sharc.md §3.6).
 #include "adsp21062/core/compute.h"
 #include "adsp21062/core/core.h"
+#include "adsp21062/core/core_hot.h"
 #include "adsp21062/core/timing.h"
 
 namespace bdda::sharc::iss {
 namespace {
 
-constexpr uint8_t UREG_PX = 0xDB;
 constexpr uint8_t NOT_A_DREG = 0xFF;
-
-uint32_t reverse_bits(uint32_t v, int bits) {
-  uint32_t r = 0;
-  for (int k = 0; k < bits; ++k) r |= ((v >> k) & 1u) << (bits - 1 - k);
-  return r;
-}
 
 }  // namespace
 
@@ -24,6 +18,7 @@ uint32_t reverse_bits(uint32_t v, int bits) {
   switch (d.form) {
     case Form::Type1DualMove: {
       const int di = d.dm_i, dmr = d.dm_m, pi = 8 + d.pm_i, pmr = 8 + d.pm_m;
+      begin_data();
       note_dag_use(di, dmr);
       note_dag_use(pi, pmr);
       const uint32_t da = dag_address(di, m_value(dmr), false, true);
@@ -42,6 +37,7 @@ uint32_t reverse_bits(uint32_t v, int bits) {
       cc.run(s_);
       if (!d.dm_write) s_.r[d.dm_dreg] = dv;
       if (!d.pm_write) s_.r[d.pm_dreg] = pv;
+      end_data(pc);
       return;
     }
     case Form::Type2Compute:
@@ -66,6 +62,7 @@ uint32_t reverse_bits(uint32_t v, int bits) {
       }
       const uint32_t a = dag_address(ir, modify, !post, post);
       const bool px48 = pm && code == UREG_PX;
+      begin_data();
       if (d.d) {
         mem_write(a, pm, px48 ? s_.px : read_ureg(code), code);
         cc.run(s_);
@@ -78,6 +75,7 @@ uint32_t reverse_bits(uint32_t v, int bits) {
           write_ureg(code, v);
         }
       }
+      end_data(pc);
       return;
     }
     case Form::Type5UregUreg: {
@@ -94,6 +92,7 @@ uint32_t reverse_bits(uint32_t v, int bits) {
       note_dag_use(ir, mr);
       const uint32_t a = dag_address(ir, m_value(mr), false, true);
       uint64_t v = 0;
+      begin_data();
       if (d.d) {
         mem_write(a, pm, s_.r[d.dreg], d.dreg);
       } else {
@@ -101,6 +100,7 @@ uint32_t reverse_bits(uint32_t v, int bits) {
       }
       execute_immediate_shift(s_, d.shiftop, uint32_t(d.imm) & 0xFFF, d.rn, d.rx);
       if (!d.d) s_.r[d.dreg] = v;
+      end_data(pc);
       return;
     }
     case Form::Type6Shift:
@@ -163,6 +163,7 @@ uint32_t reverse_bits(uint32_t v, int bits) {
       note_dag_use(d.dm_i, d.dm_m);
       const uint32_t a = dag_address(d.dm_i, m_value(d.dm_m), false, true);
       uint64_t v = 0;
+      begin_data();
       if (d.dm_write) {
         mem_write(a, false, s_.r[d.dm_dreg], d.dm_dreg);
       } else {
@@ -170,6 +171,7 @@ uint32_t reverse_bits(uint32_t v, int bits) {
       }
       cc.run(s_);
       if (!d.dm_write) s_.r[d.dm_dreg] = v;
+      end_data(pc);
       return;
     }
     case Form::Type12LoopImm:
@@ -202,6 +204,7 @@ uint32_t reverse_bits(uint32_t v, int bits) {
         a = dag_address(ir, int32_t(d.imm), true, false);
       }
       const bool px48 = pm && d.ureg == UREG_PX;
+      begin_data();
       if (d.d) {
         mem_write(a, pm, px48 ? s_.px : read_ureg(d.ureg), d.ureg);
       } else {
@@ -212,6 +215,7 @@ uint32_t reverse_bits(uint32_t v, int bits) {
           write_ureg(d.ureg, v);
         }
       }
+      end_data(pc);
       return;
     }
     case Form::Type16ImmToMem: {
@@ -219,7 +223,9 @@ uint32_t reverse_bits(uint32_t v, int bits) {
       const int ir = pm ? 8 + d.i : d.i, mr = pm ? 8 + d.m : d.m;
       note_dag_use(ir, mr);
       const uint32_t a = dag_address(ir, m_value(mr), false, true);
+      begin_data();
       mem_write(a, pm, uint64_t(uint32_t(d.imm)) << 8, NOT_A_DREG);
+      end_data(pc);
       return;
     }
     case Form::Type17ImmToUreg:
@@ -253,7 +259,7 @@ uint32_t reverse_bits(uint32_t v, int bits) {
       if (d.bitrev) {  // BITREV(I, imm): I = bit-reversed (I + imm)
         const int bits = ir >= 8 ? 24 : 32;
         const uint32_t sum = s_.dag.i[ir] + uint32_t(d.imm);
-        s_.dag.i[ir] = reverse_bits(ir >= 8 ? sum & 0xFFFFFFu : sum, bits);
+        s_.dag.i[ir] = bit_reverse(ir >= 8 ? sum & 0xFFFFFFu : sum, bits);
       } else {
         post_modify(ir, int32_t(d.imm));
       }
@@ -266,6 +272,7 @@ uint32_t reverse_bits(uint32_t v, int bits) {
       return;
     case Form::Type22Idle:
       idle_ = true;
+      attention();
       return;
     default:
       fail("instruction form not executable", 0);
@@ -281,6 +288,7 @@ void Core::jump_modifiers(const Decoded& d) {
     pop_loop();
   }
   if (d.ci && s_.imaskp) {
+    attention();
     const int bit = __builtin_ctz(s_.imaskp);
     s_.imaskp &= ~(1u << bit);
     if (irq::PUSHES_STATUS & (1u << bit)) pop_status();
@@ -295,62 +303,93 @@ void Core::jump_modifiers(const Decoded& d) {
   const Slot& slot = decoded(pc);
   next_pc_ = pc + 1;
   extra_ = 0;
-  dm_access_ = pm_access_ = false;
-  dag_loaded_prev_ = dag_loaded_;
-  dag_loaded_ = 0;
   if (pc == loop_test_pc_) {
     const LoopEntry& e = s_.loop_stack[s_.loop_sp - 1];
     loop_cond_ = e.type == 0 && condition(e.term);  // flags as seen by e-2
   }
   execute_form(slot.d, slot.cc);
-  if (dm_access_ || pm_access_) charge_memory_conflicts(pc);
-  if (delay_count_) {
-    if (--delay_count_ == 0) next_pc_ = delay_target_;
-  } else if ((pc == loop_test_pc_ || pc == loop_end_pc_) && next_pc_ == pc + 1) {
+  if (__builtin_expect((delay_count_ | bank_delay_) != 0, 0)) {
+    if (bank_delay_ && --bank_delay_ == 0) apply_banks(pending_banks_);
+    if (delay_count_ && --delay_count_ == 0) {
+      next_pc_ = delay_target_;
+      if (s_.irptl & s_.imask) attention();  // held off during the slots
+    } else if (!delay_count_ && pc - loop_test_pc_ <= loop_end_pc_ - loop_test_pc_ &&
+               next_pc_ == pc + 1) {
+      loop_end_checks(pc);
+    }
+  } else if (pc - loop_test_pc_ <= loop_end_pc_ - loop_test_pc_ && next_pc_ == pc + 1) {
+    // pc within [e-2, e] of the top loop (shorter loops: test and end coincide)
     loop_end_checks(pc);
   }
-  if (bank_delay_ && --bank_delay_ == 0) apply_banks(pending_banks_);
   s_.pc = next_pc_;
   cycle_ += timing::BASE_CYCLES + extra_;
   ++instret_;
+}
+
+void Core::hold_interrupts() {
+  irq_hold_ = int(timing::SYSREG_EFFECT_LATENCY);
+  attention();
+}
+
+void Core::traced_step() {
+  const State before = s_;
+  const uint64_t at = cycle_;
+  const uint32_t pc = s_.pc;
+  mem_log_.clear();
+  step();
+  emit_commit(before, pc, word_at(pc), at, -1);
+}
+
+// The slow path at an instruction boundary: events, interrupt recognition, IDLE. Returns false
+// when the core sits in IDLE and nothing internal can wake it.
+bool Core::service(uint64_t limit) {
+  attention_ = false;
+  process_events();
+  if (irq_hold_) {  // the boundary right after a system-register write: no recognition
+    --irq_hold_;
+    attention();
+  } else if (s_.irptl & s_.imask) {
+    const int irq = acceptable_interrupt();
+    if (irq >= 0) {
+      take_interrupt(irq);
+      return true;
+    }
+  }
+  if (idle_) {
+    attention_ = false;
+    recompute_next_event();
+    if (real_next_event_ == UINT64_MAX) return false;
+    cycle_ = real_next_event_ < limit ? real_next_event_ : limit;
+    return true;
+  }
+  if (hook_) {
+    traced_step();
+  } else {
+    step();
+  }
+  return true;
 }
 
 uint64_t Core::run(uint64_t max_cycles) {
   const uint64_t start = cycle_;
   const uint64_t limit = max_cycles > UINT64_MAX - start ? UINT64_MAX : start + max_cycles;
   if (halted_) return 0;
-  while (cycle_ < limit) {
-    // Fast path: nothing pending, no trace.
-    if (__builtin_expect(
-            cycle_ < next_event_ && !irq_hold_ && !(s_.irptl & s_.imask) && !idle_ && !hook_, 1)) {
-      step();
-      continue;
+  attention();  // the state may have been changed from outside since the last run
+  if (hook_) {
+    while (cycle_ < limit) {
+      if (cycle_ >= next_event_) {
+        if (!service(limit)) break;
+      } else {
+        traced_step();
+      }
     }
-    if (cycle_ >= next_event_) process_events();
-    int irq = -1;
-    if (irq_hold_) {
-      --irq_hold_;
-    } else if (s_.irptl & s_.imask) {
-      irq = acceptable_interrupt();
-    }
-    if (irq >= 0) {
-      take_interrupt(irq);
-      continue;
-    }
-    if (idle_) {  // wait for the next event, or give up if nothing can wake the core
-      if (next_event_ == UINT64_MAX) break;
-      cycle_ = next_event_ < limit ? next_event_ : limit;
-      continue;
-    }
-    if (!hook_) {
-      step();
-    } else {
-      const State before = s_;
-      const uint64_t at = cycle_;
-      const uint32_t pc = s_.pc;
-      mem_log_.clear();
-      step();
-      emit_commit(before, pc, word_at(pc), at, -1);
+  } else {
+    while (cycle_ < limit) {
+      if (__builtin_expect(cycle_ >= next_event_, 0)) {
+        if (!service(limit)) break;
+      } else {
+        step();
+      }
     }
   }
   return cycle_ - start;
