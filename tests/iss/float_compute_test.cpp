@@ -4,6 +4,7 @@
 
 #include <cstring>
 
+#include "adsp21062/core/compiled_compute.h"
 #include "adsp21062/core/compute.h"
 #include "words.h"
 
@@ -179,6 +180,41 @@ TEST(ComputeField, MrTransfers) {
   s.mrb.mr2 = 0x8000;
   execute_compute(s, (1u << 22) | (6u << 12) | (7u << 8));  // R7 = MR2B (sign-extended)
   EXPECT_EQ(s.rf(7), 0xFFFF8000u);
+}
+
+}  // namespace
+}  // namespace bdda::sharc::iss
+
+namespace bdda::sharc::iss {
+namespace {
+
+// The specialised handlers of the decode cache (compiled_compute.cpp) must give exactly what the
+// general interpreter gives, for every compute field and random operands and flags.
+TEST(ComputeField, CompiledHandlersMatchTheInterpreter) {
+  uint64_t seed = 12345;
+  auto next = [&] {
+    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+    return uint32_t(seed >> 32);
+  };
+  const uint32_t specials[] = {0, 1, 0x7FFFFFFF, 0x80000000, 0xFFFFFFFF, 2, 0xFFFFFFFE};
+  for (uint32_t op8 = 0; op8 < 0x70; ++op8) {
+    if (!alu_fixed_valid(op8)) continue;
+    for (int trial = 0; trial < 400; ++trial) {
+      State a;
+      for (int k = 0; k < 16; ++k) a.set_rf(k, trial < 49 ? specials[(k + trial) % 7] : next());
+      if (trial < 49) a.set_rf(2, specials[trial / 7]);
+      a.astat = next() & 0xFF0FFFFFu;
+      a.stky = next() & 0x3FFu;
+      a.mode1 = (trial & 1) ? mode1::ALUSAT : 0;
+      const uint32_t field = (op8 << 12) | (next() & 0xFFF);
+      State b = a;
+      execute_compute(a, field);
+      compile_compute(field).run(b);
+      ASSERT_EQ(a.r, b.r) << std::hex << "op 0x" << op8;
+      ASSERT_EQ(a.astat, b.astat) << std::hex << "op 0x" << op8;
+      ASSERT_EQ(a.stky, b.stky) << std::hex << "op 0x" << op8;
+    }
+  }
 }
 
 }  // namespace

@@ -489,9 +489,17 @@ int Core::acceptable_interrupt() const {
 }
 
 void Core::take_interrupt(int bit) {
-  const uint64_t start = cycle_;
-  State before;
-  if (hook_) before = s_;
+  if (hook_) {  // trace: record the entry as its own commit
+    const State before = s_;
+    const uint64_t start = cycle_;
+    enter_interrupt(bit);
+    emit_commit(before, before.pc, 0, start, bit);
+    return;
+  }
+  enter_interrupt(bit);
+}
+
+void Core::enter_interrupt(int bit) {
   push_pc(s_.pc);
   if (irq::PUSHES_STATUS & (1u << bit)) push_status();
   s_.irptl &= ~(1u << bit);
@@ -503,7 +511,6 @@ void Core::take_interrupt(int bit) {
   attention();  // another interrupt may be pending behind this one
   // Entry aborts the two instructions in fetch/decode (timing.h INTERRUPT_ENTRY_CYCLES).
   cycle_ += timing::INTERRUPT_ENTRY_CYCLES + (woke ? timing::IDLE_WAKEUP_EXTRA : 0);
-  if (hook_) emit_commit(before, before.pc, 0, start, bit);
 }
 
 // ---------------------------------------------------------------------------------------------

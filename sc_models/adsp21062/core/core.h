@@ -197,6 +197,7 @@ class Core {
   void latch(int bit);
   int acceptable_interrupt() const;
   void take_interrupt(int bit);
+  void enter_interrupt(int bit);
   void recompute_next_event();
   // Make the interpreter loop look at interrupts/events at the next instruction boundary.
   void attention() {

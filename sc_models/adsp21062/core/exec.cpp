@@ -344,7 +344,11 @@ void Core::traced_step() {
 // when the core sits in IDLE and nothing internal can wake it.
 bool Core::service(uint64_t limit) {
   attention_ = false;
-  process_events();
+  if (cycle_ >= real_next_event_) {
+    process_events();
+  } else {
+    next_event_ = real_next_event_;
+  }
   if (irq_hold_) {  // the boundary right after a system-register write: no recognition
     --irq_hold_;
     attention();
