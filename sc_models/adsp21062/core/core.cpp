@@ -326,7 +326,7 @@ void Core::write_sysreg_by_sreg(unsigned sreg, uint32_t v) {
       return;
     }
     case 0xD:
-      s_.imask = v | (1u << irq::RSTI);
+      s_.imask = v;
       hold_interrupts();
       return;
     case 0xE:
