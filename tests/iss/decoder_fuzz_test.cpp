@@ -65,3 +65,48 @@ TEST(DecoderFuzz, DecodeCacheSeesSelfModifiedCode) {
 }
 
 }  // namespace
+
+namespace {
+
+// Random programs made only of words the shared table accepts: the core must run them (or stop
+// with an Error) without crashing or hanging, whatever the jumps, loops and stack operations do.
+TEST(DecoderFuzz, RandomValidProgramsRunOrStopCleanly) {
+  std::mt19937_64 rng(42);
+  std::vector<uint64_t> valid;
+  while (valid.size() < 4000) {
+    uint64_t w = rng() & 0xFFFFFFFFFFFFull;
+    switch (rng() % 4) {  // bias towards the sequencer and move forms
+      case 0:
+        w &= 0x1FFFFFFFFFFFull;
+        break;
+      case 1:
+        w = (w & 0x00FFFFFFFFFFull) | (uint64_t(rng() % 0x18) << 40);
+        break;
+      default:
+        break;
+    }
+    const bdda::sharc::Decoded d = bdda::sharc::decode(w);
+    if (!d.valid) continue;
+    // Keep branch targets and memory inside the program area most of the time.
+    if (d.form == bdda::sharc::Form::Type8Jump) w = (w & ~0xFFFFFFull) | (CODE + (rng() % 64));
+    valid.push_back(w);
+  }
+  iss::NullPort port;
+  iss::Core core(port);
+  int stopped = 0;
+  for (int prog = 0; prog < 200; ++prog) {
+    core.reset();
+    for (uint32_t k = 0; k < 64; ++k)
+      core.write_pm48(CODE + k, valid[(uint32_t(prog) * 64 + k) % valid.size()]);
+    for (uint32_t k = 0; k < 32; ++k) core.write_pm48(0x20000 + k * 4, valid[rng() % valid.size()]);
+    core.state().pc = CODE;
+    try {
+      core.run(2000);
+    } catch (const iss::Error&) {
+      ++stopped;
+    }
+  }
+  EXPECT_LT(stopped, 200);
+}
+
+}  // namespace

@@ -10,10 +10,16 @@ namespace bdda::sharc::iss {
 namespace {
 
 using i128 = __int128;
+using u128 = unsigned __int128;
+
+// Shifts are done on unsigned values (left shifts of negative numbers are undefined).
+i128 shl(i128 v, int n) {
+  return i128(u128(v) << n);
+}
 
 i128 mr_value(const MulResult& m) {
   const i128 hi = int16_t(uint16_t(m.mr2));
-  return (hi << 64) | (i128(m.mr1) << 32) | i128(m.mr0);
+  return shl(hi, 64) | (i128(m.mr1) << 32) | i128(m.mr0);
 }
 
 void set_mr(MulResult& m, i128 v) {
@@ -24,7 +30,7 @@ void set_mr(MulResult& m, i128 v) {
 
 // Wrap to the 80 bits the MR registers hold.
 i128 wrap80(i128 v) {
-  return (v << 48) >> 48;
+  return shl(v, 48) >> 48;
 }
 
 bool fits_signed(i128 v, int bits) {
@@ -159,7 +165,7 @@ uint64_t multiply(unsigned op, uint64_t xr, uint64_t yr, MulResult& mrf, MulResu
   const i128 xv = x_signed ? i128(int32_t(x)) : i128(x);
   const i128 yv = y_signed ? i128(int32_t(y)) : i128(y);
   i128 p = xv * yv;
-  if (fractional) p <<= 1;
+  if (fractional) p = shl(p, 1);
   i128 v = p;
   if (kind == 2) v = mr_value(acc) + p;
   if (kind == 3) v = mr_value(acc) - p;
