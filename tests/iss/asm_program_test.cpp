@@ -93,3 +93,24 @@ timer_isr: RTI;
 }
 
 }  // namespace
+
+namespace {
+
+TEST(AsmProgram, DualAndMultifunctionCompute) {
+  Assembled run(R"(
+.SEGMENT/PM seg_pmco;
+start:  R1 = 10; R2 = 3; R5 = 0x40000000; R9 = 100; R13 = 23;
+        R0 = R1 + R2, R3 = R1 - R2;
+        R6 = R1 * R5 (SSFR), R7 = R9 + R13;
+        IDLE;
+timer_isr: RTI;
+.ENDSEG;
+)");
+  run.core.run(1000);
+  EXPECT_EQ(run.r(0), 13u);
+  EXPECT_EQ(run.r(3), 7u);
+  EXPECT_EQ(run.r(6), 5u);  // 10 * 0.5 (1.31) with the fractional shift: bits 63..32 of 10 * 2^31
+  EXPECT_EQ(run.r(7), 123u);
+}
+
+}  // namespace
