@@ -95,10 +95,10 @@ ComputeFn fixed_alu_handler(unsigned op) {
       BDDA_FIXED_OP(0x22)
       BDDA_FIXED_OP(0x25)
       BDDA_FIXED_OP(0x26)
-      BDDA_FIXED_OP(0x30) BDDA_FIXED_OP(0x43) BDDA_FIXED_OP(0x61) BDDA_FIXED_OP(0x62)
-          BDDA_FIXED_OP(0x63)
+      BDDA_FIXED_OP(0x30)
+      BDDA_FIXED_OP(0x43) BDDA_FIXED_OP(0x61) BDDA_FIXED_OP(0x62) BDDA_FIXED_OP(0x63)
 #undef BDDA_FIXED_OP
-              default : return &generic;
+          default : return &generic;
   }
 }
 

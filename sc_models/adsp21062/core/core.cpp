@@ -193,6 +193,7 @@ uint32_t Core::read_ureg32(uint8_t code) {
 }
 
 void Core::write_ureg(uint8_t code, uint64_t v) {
+  declare(code);
   if (code < 0x10) {
     s_.r[code] = v & 0xFFFFFFFFFFull;
     return;
@@ -205,6 +206,7 @@ void Core::write_ureg(uint8_t code, uint64_t v) {
 }
 
 void Core::write_ureg32(uint8_t code, uint32_t v) {
+  declare(code);
   const int n = code & 0xF;
   const bool dag2 = n >= 8;
   note_dag_load(code);
@@ -673,6 +675,14 @@ void Core::fail(const std::string& why, uint64_t word) {
   throw Error(s_.pc, word_at(s_.pc), why);
 }
 
+const Core::Slot& Core::slot_for(uint32_t pc) const {
+  int blk;
+  uint32_t idx;
+  if (internal_block(pc, blk, idx) && idx < addr::BLOCK_INSTRUCTIONS)
+    return slots_[uint32_t(blk) * addr::BLOCK_INSTRUCTIONS + idx];
+  return external_slot_;
+}
+
 uint64_t Core::word_at(uint32_t pc) const {
   int blk;
   uint32_t idx;
@@ -727,6 +737,86 @@ void Core::fill(Slot& slot, uint32_t index) {
 // ---------------------------------------------------------------------------------------------
 // Trace: the registers an instruction wrote, found by comparing the state before and after.
 
+// Destination registers of a compute field (via the shared table's compute decoder).
+void Core::compute_destinations(uint32_t field, std::vector<uint16_t>& out) {
+  if (field == 0) return;
+  const Compute c = decode_compute(field);
+  auto mr = [&](bool b) {
+    const uint16_t base = b ? pseudo::MR0B : pseudo::MR0F;
+    for (uint16_t k = 0; k < 3; ++k) out.push_back(uint16_t(base + k));
+  };
+  switch (c.kind) {
+    case ComputeKind::Alu:
+      if (c.opcode != 0x0A && c.opcode != 0x8A) out.push_back(c.rn);
+      break;
+    case ComputeKind::AluDual:
+      out.push_back(c.ra);
+      out.push_back(c.rs);
+      break;
+    case ComputeKind::Mul: {
+      const unsigned op = c.opcode;
+      const bool to_mr = (op >> 6) != 0 ? ((op >> 2) & 1)
+                                        : (op == 0x14 || op == 0x16 || ((op & 0x04) && op != 0x30));
+      if (to_mr) {
+        mr((op >> 1) & 1);
+      } else {
+        out.push_back(c.rn);
+      }
+      break;
+    }
+    case ComputeKind::Shift:
+      if (c.opcode != 0xCC) out.push_back(c.rn);
+      break;
+    case ComputeKind::Multi: {
+      const unsigned g = c.opcode & ~3u;
+      if (g == 0x08 || g == 0x10) {
+        mr(false);
+      } else {
+        out.push_back(c.rm);
+      }
+      out.push_back(c.ra);
+      break;
+    }
+    case ComputeKind::MultiDual:
+      out.push_back(c.rm);
+      out.push_back(c.ra);
+      out.push_back(c.rs);
+      break;
+    case ComputeKind::MrTransfer:
+      if (c.mr_to_reg) {
+        out.push_back(c.rk);
+      } else {
+        out.push_back(uint16_t(pseudo::MR0F + c.mreg));
+      }
+      break;
+    default:
+      break;
+  }
+}
+
+uint64_t Core::current_value(uint16_t code) {
+  switch (code) {
+    case pseudo::MR0F:
+      return s_.mrf.mr0;
+    case pseudo::MR1F:
+      return s_.mrf.mr1;
+    case pseudo::MR2F:
+      return s_.mrf.mr2;
+    case pseudo::MR0B:
+      return s_.mrb.mr0;
+    case pseudo::MR1B:
+      return s_.mrb.mr1;
+    case pseudo::MR2B:
+      return s_.mrb.mr2;
+    default:
+      break;
+  }
+  if (code < 0x10) return s_.r[code];
+  if (code == UREG_PX) return s_.px;
+  if (code == 0xDF) return tcount();
+  return read_ureg32(uint8_t(code));
+}
+
 void Core::emit_commit(const State& b, uint32_t pc, uint64_t word, uint64_t start, int irq) {
   Commit c;
   c.cycle = start;
@@ -766,6 +856,13 @@ void Core::emit_commit(const State& b, uint32_t pc, uint64_t word, uint64_t star
   reg(pseudo::MR0B, b.mrb.mr0, s_.mrb.mr0);
   reg(pseudo::MR1B, b.mrb.mr1, s_.mrb.mr1);
   reg(pseudo::MR2B, b.mrb.mr2, s_.mrb.mr2);
+  // Declared destinations whose value did not change are written too (as Spike logs them).
+  for (uint16_t code : declared_) {
+    bool listed = false;
+    for (const RegWrite& w : c.regs) listed = listed || w.code == code;
+    if (!listed) c.regs.push_back({code, current_value(code)});
+  }
+  declared_.clear();
   c.mem = mem_log_;
   mem_log_.clear();
   hook_->commit(c);

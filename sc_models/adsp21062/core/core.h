@@ -145,6 +145,7 @@ class Core {
   const Slot& decoded_slow(uint32_t pc);
   void fill(Slot& slot, uint32_t index);
   uint64_t word_at(uint32_t pc) const;
+  const Slot& slot_for(uint32_t pc) const;
   void invalidate_overlapping(int block, uint32_t index32);
   void invalidate_slot(uint32_t index) { slots_[index].filled = slots_[index].ready = false; }
 
@@ -213,6 +214,21 @@ class Core {
   void charge_branch_abort();
   void charge_dag_stall();
   void charge_memory_conflicts(uint32_t pc);
+  // Trace support: a compute that ran, and registers an instruction loads (reported in the
+  // commit log even when the value does not change).
+  void run_compute(const CompiledCompute& cc) {
+    cc.run(s_);
+    compute_ran_ = true;
+  }
+  void declare(uint16_t code) {
+    if (hook_) declared_.push_back(code);
+  }
+  void load_dreg(int n, uint64_t v) {
+    s_.r[n] = v;
+    declare(uint16_t(n));
+  }
+  static void compute_destinations(uint32_t field, std::vector<uint16_t>& out);
+  uint64_t current_value(uint16_t code);
   void begin_data() { dm_access_ = pm_access_ = false; }
   void end_data(uint32_t pc) { charge_memory_conflicts(pc); }
   void charge_external(uint32_t address, Bus bus, ExternalAccess& a);
@@ -275,6 +291,8 @@ class Core {
   Slot external_slot_;
   CommitHook* hook_ = nullptr;
   std::vector<MemWrite> mem_log_;
+  std::vector<uint16_t> declared_;
+  bool compute_ran_ = false;
 };
 
 }  // namespace bdda::sharc::iss

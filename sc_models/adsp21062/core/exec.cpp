@@ -34,14 +34,14 @@ constexpr uint8_t NOT_A_DREG = 0xFF;
       } else {
         pv = mem_read(pa, true, false, d.pm_dreg);
       }
-      cc.run(s_);
-      if (!d.dm_write) s_.r[d.dm_dreg] = dv;
-      if (!d.pm_write) s_.r[d.pm_dreg] = pv;
+      run_compute(cc);
+      if (!d.dm_write) load_dreg(d.dm_dreg, dv);
+      if (!d.pm_write) load_dreg(d.pm_dreg, pv);
       end_data(pc);
       return;
     }
     case Form::Type2Compute:
-      if (d.cond == 31 || condition(d.cond)) cc.run(s_);
+      if (d.cond == 31 || condition(d.cond)) run_compute(cc);
       return;
     case Form::Type3UregMem:
     case Form::Type4DregImmMod: {
@@ -65,12 +65,13 @@ constexpr uint8_t NOT_A_DREG = 0xFF;
       begin_data();
       if (d.d) {
         mem_write(a, pm, px48 ? s_.px : read_ureg(code), code);
-        cc.run(s_);
+        run_compute(cc);
       } else {
         const uint64_t v = mem_read(a, pm, px48, code);
-        cc.run(s_);
+        run_compute(cc);
         if (px48) {
           s_.px = v;
+          declare(UREG_PX);
         } else {
           write_ureg(code, v);
         }
@@ -81,7 +82,7 @@ constexpr uint8_t NOT_A_DREG = 0xFF;
     case Form::Type5UregUreg: {
       if (!condition(d.cond)) return;
       const uint64_t v = read_ureg(d.src_ureg);
-      cc.run(s_);
+      run_compute(cc);
       write_ureg(d.ureg, v);
       return;
     }
@@ -99,7 +100,7 @@ constexpr uint8_t NOT_A_DREG = 0xFF;
         v = mem_read(a, pm, false, d.dreg);
       }
       execute_immediate_shift(s_, d.shiftop, uint32_t(d.imm) & 0xFFF, d.rn, d.rx);
-      if (!d.d) s_.r[d.dreg] = v;
+      if (!d.d) load_dreg(d.dreg, v);
       end_data(pc);
       return;
     }
@@ -112,7 +113,7 @@ constexpr uint8_t NOT_A_DREG = 0xFF;
       const int ir = d.g ? 8 + d.i : d.i, mr = d.g ? 8 + d.m : d.m;
       note_dag_use(ir, mr);
       const int32_t modify = m_value(mr);
-      cc.run(s_);
+      run_compute(cc);
       post_modify(ir, modify);
       return;
     }
@@ -130,7 +131,7 @@ constexpr uint8_t NOT_A_DREG = 0xFF;
       // With ELSE: true -> branch only, false -> compute only; without: true -> both.
       const bool c = condition(d.cond);
       const bool do_compute = d.else_branch ? !c : c;
-      if (do_compute) cc.run(s_);
+      if (do_compute) run_compute(cc);
       if (!c) return;
       if (d.form == Form::Type11Return) {
         do_return(d.rti != 0, d.db != 0);
@@ -169,8 +170,8 @@ constexpr uint8_t NOT_A_DREG = 0xFF;
       } else {
         v = mem_read(a, false, false, d.dm_dreg);
       }
-      cc.run(s_);
-      if (!d.dm_write) s_.r[d.dm_dreg] = v;
+      run_compute(cc);
+      if (!d.dm_write) load_dreg(d.dm_dreg, v);
       end_data(pc);
       return;
     }
@@ -211,6 +212,7 @@ constexpr uint8_t NOT_A_DREG = 0xFF;
         const uint64_t v = mem_read(a, pm, px48, d.ureg);
         if (px48) {
           s_.px = v;
+          declare(UREG_PX);
         } else {
           write_ureg(d.ureg, v);
         }
@@ -336,7 +338,12 @@ void Core::traced_step() {
   const uint64_t at = cycle_;
   const uint32_t pc = s_.pc;
   mem_log_.clear();
+  declared_.clear();
+  compute_ran_ = false;
   step();
+  if (compute_ran_) {
+    compute_destinations(slot_for(pc).d.compute, declared_);
+  }
   emit_commit(before, pc, word_at(pc), at, -1);
 }
 
