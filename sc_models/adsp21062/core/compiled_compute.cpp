@@ -85,20 +85,30 @@ ComputeFn fixed_alu_handler(unsigned op) {
       return &fast_logic<0x42>;
     case 0x0A:
       return &fast_comp;
-#define BDDA_FIXED_OP(n) \
-  case n:                \
-    return &fixed_alu<n>;
-
-      BDDA_FIXED_OP(0x05)
-      BDDA_FIXED_OP(0x06)
-      BDDA_FIXED_OP(0x09)
-      BDDA_FIXED_OP(0x22)
-      BDDA_FIXED_OP(0x25)
-      BDDA_FIXED_OP(0x26)
-      BDDA_FIXED_OP(0x30)
-      BDDA_FIXED_OP(0x43) BDDA_FIXED_OP(0x61) BDDA_FIXED_OP(0x62) BDDA_FIXED_OP(0x63)
-#undef BDDA_FIXED_OP
-          default : return &generic;
+    case 0x05:
+      return &fixed_alu<0x05>;
+    case 0x06:
+      return &fixed_alu<0x06>;
+    case 0x09:
+      return &fixed_alu<0x09>;
+    case 0x22:
+      return &fixed_alu<0x22>;
+    case 0x25:
+      return &fixed_alu<0x25>;
+    case 0x26:
+      return &fixed_alu<0x26>;
+    case 0x30:
+      return &fixed_alu<0x30>;
+    case 0x43:
+      return &fixed_alu<0x43>;
+    case 0x61:
+      return &fixed_alu<0x61>;
+    case 0x62:
+      return &fixed_alu<0x62>;
+    case 0x63:
+      return &fixed_alu<0x63>;
+    default:
+      return &generic;
   }
 }
 
