@@ -283,3 +283,31 @@ TEST(Interrupts, TimerInterruptsPeriodically) {
 }
 
 }  // namespace
+
+namespace {
+
+// IRQ pins: edge-sensitive (MODE2.IRQ0E = 1) latch once per edge; level-sensitive (IRQ0E = 0)
+// keep requesting while the pin is held (sharc.md §7.3, MODE2 bits [DEF]).
+TEST(Interrupts, EdgeAndLevelSensitivePins) {
+  for (bool edge : {true, false}) {
+    std::vector<u64> p = {bit(0, S_IMASK, 1u << 8), bit(0, S_MODE1, 1u << 12)};
+    if (edge) p.push_back(bit(0, S_MODE2, 1u << 0));
+    p.push_back(jump(CODE + uint32_t(p.size())));  // wait in a loop
+    Machine m(p);
+    m.load(0x20020, {inc(0), ret(true)});
+    m.core.run(20);
+    m.core.set_irq_level(0, true);
+    m.core.run(100);
+    m.core.set_irq_level(0, false);
+    const uint32_t held = m.r(0);
+    m.core.run(100);
+    if (edge) {
+      EXPECT_EQ(held, 1u);
+    } else {
+      EXPECT_GT(held, 5u);  // re-latched after every RTI while held
+    }
+    EXPECT_LE(m.r(0), held + 1);  // at most the one already latched after release
+  }
+}
+
+}  // namespace
