@@ -311,3 +311,52 @@ TEST(Interrupts, EdgeAndLevelSensitivePins) {
 }
 
 }  // namespace
+
+namespace {
+
+u64 modify_imm(unsigned i, uint32_t data, bool bitrev, bool pm = false) {
+  return (0x16ull << 40) | (u64(bitrev) << 39) | (u64(pm) << 38) | (u64(i & 7) << 32) | data;
+}
+
+TEST(Program, ModifyAndBitReverseImmediate) {
+  Machine m({load_imm(I0 + 1, 0x100), modify_imm(1, uint32_t(-4), false), load_imm(I0 + 2, 0),
+             modify_imm(2, 1, true), load_imm(I0 + 8, 0), modify_imm(0, 1, true, true), IDLE});
+  m.run();
+  EXPECT_EQ(m.s().dag.i[1], 0xFCu);
+  EXPECT_EQ(m.s().dag.i[2], 0x80000000u);  // DAG1: 32-bit reversal of 1
+  EXPECT_EQ(m.s().dag.i[8], 0x800000u);    // DAG2: 24-bit reversal of 1
+}
+
+TEST(Program, BitReversedAddressingThroughI0) {
+  // MODE1.BR0: the address output through I0 is bit-reversed (sharc.md §5.4). I0 = 0x20014000
+  // (bits 29, 16, 14) reversed is 0x00028004 (bits 2, 15, 17).
+  Machine m({load_imm(I0, 0x20014000), bit(0, S_MODE1, 1u << 1), NOP,
+             mem_ureg(1, false, 0, 0, false), IDLE});
+  m.core.write_dm32(0x28004, 77);
+  m.run();
+  EXPECT_EQ(m.r(1), 77u);
+}
+
+TEST(Program, ShortWordAccessAndSignExtension) {
+  // Short word 2k is the low half of normal word k; MODE1.SSE sign-extends.
+  Machine m({mem_direct(1, 0x50000, false), mem_direct(2, 0x50001, false),
+             bit(0, S_MODE1, 1u << 14), NOP, mem_direct(3, 0x50000, false), IDLE});
+  m.core.write_dm32(0x28000, 0x1234ABCD);
+  m.run();
+  EXPECT_EQ(m.r(1), 0xABCDu);
+  EXPECT_EQ(m.r(2), 0x1234u);
+  EXPECT_EQ(m.r(3), 0xFFFFABCDu);
+}
+
+TEST(Program, PxCarriesWholeInstructionWords) {
+  // PX = PM(I8, M8) reads a 48-bit word; R0 = PX takes its top 40 bits (sharc.md §4).
+  Machine m({load_imm(I0 + 8, 0x20800), NOP, mem_ureg(0xDB, true, 0, 0, false), move(0, 0xDB),
+             load_imm(I0 + 9, 0x20801), NOP, mem_ureg(0xDB, true, 1, 0, true), IDLE});
+  m.core.write_pm48(0x20800, 0x123456789ABCull);
+  m.run();
+  EXPECT_EQ(m.s().px, 0x123456789ABCull);
+  EXPECT_EQ(m.s().r[0], 0x123456789Aull);
+  EXPECT_EQ(m.core.read_pm48(0x20801), 0x123456789ABCull);
+}
+
+}  // namespace
