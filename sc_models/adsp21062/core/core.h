@@ -5,33 +5,51 @@
 //   ExternalPort& port = ...;        // memory.h: the board implements access() -> cycles
 //   Core core(port);                 // constructed in the reset state
 //   core.load(image);                // an assembled image (bdda/sharc/image.h); sets no PC
+//   core.state().pc = image.entry;   //   (reset leaves PC at the RSTI vector 0x20004)
 //   core.write_pm48(addr, word);     // or load code (48-bit words) / data (write_dm32)
-//   core.reset();                    // RSTI: registers to reset values, PC = 0x20004
+//   core.reset();                    // RSTI: registers to reset values, PC = 0x20004; memory
+//                                    // and the cycle counter are kept
 //   uint64_t n = core.run(max);      // run at most `max` cycles; returns the cycles that passed
 //                                    // (may exceed `max` by the penalty cycles of the last
-//                                    // instruction). Returns early when the core is in IDLE and
-//                                    // nothing internal (timer, pending latch) can wake it.
+//                                    // instruction). Time spent in IDLE counts; while idle the
+//                                    // core skips ahead to its next internal event (timer
+//                                    // expiry, pin latch). Returns early (n < max) only when it
+//                                    // sits in IDLE and nothing internal can wake it.
 //   core.idle_until(c);              // while in IDLE: let time pass up to cycle c (a wrapper
-//                                    // calls this when it wakes the core from an outside event)
-//   core.raise_irq(0..2);            // edge on IRQ0..2 (latched after the pin synchroniser)
-//   core.set_irq_level(pin, level);  // level-sensitive pins (MODE2.IRQxE = 0)
+//                                    // calls this before raising the event that wakes the core)
+//   core.raise_irq(0..2);            // edge on IRQ0..2 (latched IRQ_PIN_SYNC_CYCLES later)
+//   core.set_irq_level(pin, level);  // pin level; level-sensitive pins (MODE2.IRQxE = 0)
+//                                    // re-request after each RTI while held
 //   core.write_virpt_external(v);    // a host / other master writes VIRPT (vector interrupt)
 //   core.set_flag_input(n, level);   // FLAG0..3 inputs
 //   core.cycle();                    // cycles since construction
-//   core.idle();                     // true while the core sits in IDLE
-//   core.state();                    // the architectural state (state.h), readable and writable
-//   core.set_commit_hook(&hook);     // per-instruction commit log; nullptr (default) = off, and
-//                                    // then it costs nothing
+//   core.instructions();             // instructions executed
+//   core.idle();  core.halted();     // in IDLE / stopped by an Error
+//   core.state();                    // the architectural state (state.h); may be read and
+//                                    // changed between run() calls
+//   core.tcount(); read_ureg32(code); write_ureg32(code, v);  // registers by ureg code
+//   core.set_commit_hook(&hook);     // commit log: one Commit per executed instruction and per
+//                                    // interrupt entry (cycle, cycles, PC, word, registers and
+//                                    // memory words written); nullptr (default) = off, and then
+//                                    // it costs nothing
 //
 // External accesses are synchronous: during ExternalPort::access() the access's start cycle is
 // in ExternalAccess::cycle (== core.cycle() + cycles already spent in the instruction), so a
-// wrapper can annotate time. The returned cycle count is combined with the WAIT register.
+// wrapper can annotate time. The device's cycle count (ACK) is combined with the WAIT
+// register's wait states and wait mode (timing.h external_cycles). External addresses are
+// >= 0x400000 (banks MS0-3, then unbanked) and the multiprocessor space 0x80000-0x3FFFFF.
 //
-// Errors: an illegal or unsupported instruction word, a jump outside memory, or LCNTR = 0 at a
-// DO throws sharc::iss::Error naming the PC and the word; the core stays stopped (halted()).
+// Errors: an illegal or unsupported instruction word, a fetch or data access where there is no
+// memory, or LCNTR = 0 at a DO throws sharc::iss::Error naming the PC and the word; the core
+// stays stopped (halted(), run() returns 0).
 //
-// Timing: every timing rule is in timing.h and is applied in one place each (see core.cpp,
-// functions named after the rule).
+// Decoding goes through the shared instruction table (bdda/sharc/isa.h); decoded words are
+// cached per internal instruction address and the cache is invalidated by writes to the
+// overlapping memory, so self-modifying code and reloads work.
+//
+// Timing: every timing rule is in timing.h and applied in one place each (charge_* functions,
+// take_interrupt, loop_end_checks, the timer in write_mode2 / write_tcount / process_events);
+// docs/sharc-timing.md lists them with sources and confidence.
 #pragma once
 
 #include <array>
