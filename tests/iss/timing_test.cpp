@@ -276,3 +276,19 @@ TEST(Timing, VectorInterruptFromAnotherMasterTakesSixCycles) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Timing, RunCanStopAfterEachExternalAccess) {
+  iss::ExternalRam ram(1);
+  iss::Core core(ram);
+  const std::vector<u64> p = {NOP, mem_direct(1, 0x400000, false), NOP, NOP, IDLE};
+  for (size_t k = 0; k < p.size(); ++k) core.write_pm48(CODE + uint32_t(k), p[k]);
+  core.state().pc = CODE;
+  core.set_stop_after_external(true);
+  EXPECT_EQ(core.run(1000), 1u + 7u);  // NOP, then the external read (reset WAIT: 7 cycles)
+  EXPECT_EQ(core.state().pc, CODE + 2);
+  EXPECT_EQ(core.run(1000), 3u);  // the rest, up to IDLE
+}
+
+}  // namespace

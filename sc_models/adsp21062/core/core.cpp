@@ -664,6 +664,10 @@ void Core::charge_external(uint32_t address, Bus bus, ExternalAccess& a) {
   timing::wait_fields(s_.iop.reg[IopRegisters::WAIT], region, mode, states);
   const uint32_t device = port_.access(a);
   extra_ += timing::external_cycles(mode, states, device) - 1;
+  if (stop_after_external_) {  // let run() return after this instruction
+    external_stop_ = true;
+    attention();
+  }
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -28,6 +28,8 @@
 //   core.state();                    // the architectural state (state.h); may be read and
 //                                    // changed between run() calls
 //   core.tcount(); read_ureg32(code); write_ureg32(code, v);  // registers by ureg code
+//   core.set_stop_after_external(true);  // run() returns after each instruction that used the
+//                                    // external port (in addition to the synchronous callback)
 //   core.set_commit_hook(&hook);     // commit log: one Commit per executed instruction and per
 //                                    // interrupt entry (cycle, cycles, PC, word, registers and
 //                                    // memory words written); nullptr (default) = off, and then
@@ -132,6 +134,9 @@ class Core {
   State& state() { return s_; }
   const State& state() const { return s_; }
   void set_commit_hook(CommitHook* hook) { hook_ = hook; }
+  // With this on, run() returns right after every instruction that used the external port (so
+  // a wrapper can synchronise its clock with the access it just served).
+  void set_stop_after_external(bool on) { stop_after_external_ = on; }
 
   // Memory as the core sees it (internal, IOP, external through the port; no timing).
   void write_pm48(uint32_t address, uint64_t word);
@@ -311,6 +316,7 @@ class Core {
   std::vector<MemWrite> mem_log_;
   std::vector<uint16_t> declared_;
   bool compute_ran_ = false;
+  bool stop_after_external_ = false, external_stop_ = false;
 };
 
 }  // namespace bdda::sharc::iss

@@ -350,6 +350,11 @@ void Core::traced_step() {
 // The slow path at an instruction boundary: events, interrupt recognition, IDLE. Returns false
 // when the core sits in IDLE and nothing internal can wake it.
 bool Core::service(uint64_t limit) {
+  if (external_stop_) {  // the previous instruction accessed the external port
+    external_stop_ = false;
+    attention();  // look at events again when run() is called next
+    return false;
+  }
   attention_ = false;
   if (cycle_ >= real_next_event_) {
     process_events();
