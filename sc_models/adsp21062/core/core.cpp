@@ -29,7 +29,8 @@ void Core::reset() {
   s_.iop.reg[IopRegisters::VIRPT] = irq::VECTOR_BASE + irq::VECTOR_STRIDE * irq::VIRPTI;
   idle_ = halted_ = false;
   delay_count_ = 0;
-  irq_hold_ = bank_delay_ = 0;
+  hold_until_ = 0;
+  bank_delay_ = 0;
   banks_mode1_ = pending_banks_ = 0;
   timer_on_ = false;
   timer_prev_zero_ = UINT64_MAX;
@@ -510,7 +511,7 @@ void Core::enter_interrupt(int bit) {
                              : irq::VECTOR_BASE + irq::VECTOR_STRIDE * uint32_t(bit);
   const bool woke = idle_;
   idle_ = false;
-  attention();  // another interrupt may be pending behind this one
+  if (s_.irptl & s_.imask) attention();  // another interrupt may be pending behind this one
   // Entry aborts the two instructions in fetch/decode (timing.h INTERRUPT_ENTRY_CYCLES).
   cycle_ += timing::INTERRUPT_ENTRY_CYCLES + (woke ? timing::IDLE_WAKEUP_EXTRA : 0);
 }
@@ -557,7 +558,7 @@ void Core::push_status() {
 void Core::pop_status() {
   if (s_.status_sp == 0) return;
   const State::StatusEntry e = s_.status_stack[--s_.status_sp];
-  attention();  // MODE1 (IRPTEN, NESTM) restored
+  if (s_.irptl & s_.imask) attention();  // MODE1 (IRPTEN, NESTM) restored
   s_.astat = e.astat;
   s_.mode1 = e.mode1;
   bank_delay_ = 0;

@@ -289,7 +289,7 @@ class Core {
   bool loop_cond_ = false;
 
   // System-register effect latency.
-  int irq_hold_ = 0;
+  uint64_t hold_until_ = 0;  // no interrupt recognition before this instruction count
   int bank_delay_ = 0;
   uint32_t banks_mode1_ = 0;  // MODE1 whose bank selects are in effect
   uint32_t pending_banks_ = 0;

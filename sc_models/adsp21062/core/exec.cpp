@@ -329,8 +329,10 @@ void Core::jump_modifiers(const Decoded& d) {
 }
 
 void Core::hold_interrupts() {
-  irq_hold_ = int(timing::SYSREG_EFFECT_LATENCY);
-  attention();
+  // Called while instruction number instret_ executes: recognition resumes at the boundary
+  // after the next SYSREG_EFFECT_LATENCY instructions.
+  hold_until_ = instret_ + 1 + timing::SYSREG_EFFECT_LATENCY;
+  if (s_.irptl & s_.imask) attention();
 }
 
 void Core::traced_step() {
@@ -361,9 +363,8 @@ bool Core::service(uint64_t limit) {
   } else {
     next_event_ = real_next_event_;
   }
-  if (irq_hold_) {  // the boundary right after a system-register write: no recognition
-    --irq_hold_;
-    attention();
+  if (instret_ < hold_until_) {  // right after a system-register write: no recognition
+    if (s_.irptl & s_.imask) attention();
   } else if (s_.irptl & s_.imask) {
     const int irq = acceptable_interrupt();
     if (irq >= 0) {
