@@ -21,6 +21,8 @@
 //   core.set_irq_level(pin, level);  // pin level; level-sensitive pins (MODE2.IRQxE = 0)
 //                                    // re-request after each RTI while held
 //   core.write_virpt_external(v);    // a host / other master writes VIRPT (vector interrupt)
+//   core.end_run();                  // from inside ExternalPort::access(): run() returns after
+//                                    // the instruction in progress
 //   core.set_flag_input(n, level);   // FLAG0..3 inputs
 //   core.cycle();                    // cycles since construction
 //   core.instructions();             // instructions executed
@@ -137,6 +139,12 @@ class Core {
   // With this on, run() returns right after every instruction that used the external port (so
   // a wrapper can synchronise its clock with the access it just served).
   void set_stop_after_external(bool on) { stop_after_external_ = on; }
+  // Makes the current run() return after the instruction in progress (a SystemC wrapper whose
+  // external access just scheduled a board event the core must not run past).
+  void end_run() {
+    external_stop_ = true;
+    attention();
+  }
 
   // Memory as the core sees it (internal, IOP, external through the port; no timing).
   void write_pm48(uint32_t address, uint64_t word);
@@ -271,6 +279,7 @@ class Core {
   uint64_t instret_ = 0;
   bool idle_ = false;
   bool halted_ = false;
+  bool end_run_ = false;
 
   // Per-instruction scratch.
   uint32_t next_pc_ = 0;

@@ -391,6 +391,7 @@ uint64_t Core::run(uint64_t max_cycles) {
   const uint64_t start = cycle_;
   const uint64_t limit = max_cycles > UINT64_MAX - start ? UINT64_MAX : start + max_cycles;
   if (halted_) return 0;
+  external_stop_ = false;
   attention();  // the state may have been changed from outside since the last run
   if (hook_) {
     while (cycle_ < limit) {

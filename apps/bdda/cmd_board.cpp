@@ -1,0 +1,148 @@
+// bdda board: the program through host -> IDT7024 -> ADSP-21062 (ISS running firmware/bdda.asm)
+// and back, simulated in SystemC, checked against the golden model. Also the "DSP board
+// (SystemC)" path of `bdda paper`.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "bdda/error.h"
+#include "bdda/golden/analysis.h"
+#include "bdda/golden/feed_filter.h"
+#include "bdda/golden/methods.h"
+#include "bdda/golden/trace.h"
+#include "bdda_firmware_paths.h"
+#include "board/board_run.h"
+#include "board_job.h"
+#include "command.h"
+#include "dpram_protocol.h"
+#include "motion_options.h"
+#include "paper_paths.h"
+
+namespace {
+
+using bdda::cli::BoardJob;
+using bdda::cli::dsp_failed;
+using bdda::cli::dsp_verdict;
+using bdda::cli::firmware_image;
+using bdda::cli::make_job;
+using bdda::cli::run_in_child;
+using bdda::cli::to_trace;
+
+struct BoardArgs {
+  bdda::cli::MotionOptions motion;
+  double clock_mhz = 40;
+  std::string vcd;
+  std::string firmware;
+};
+
+BoardJob paper_job(const bdda::Program& program, std::int32_t feed, int taps) {
+  const auto golden_ticks = bdda::run_buffered_dda(program, feed, taps).samples.size();
+  return make_job(program, feed, taps, 2, 40, golden_ticks);
+}
+
+bdda::cli::PaperPath paper_path(
+    {"DSP board (SystemC)",
+     [](const bdda::Program& program, std::int32_t feed, int taps, std::string* notes) {
+       return run_in_child(paper_job(program, feed, taps), firmware_image(""), notes);
+     },
+     [](const bdda::Program& program, std::int32_t feed, int taps, const std::string& path) {
+       auto job = paper_job(program, feed, taps);
+       job.config.vcd_file = path;
+       run_in_child(job, firmware_image(""), nullptr);
+     },
+     "vcd", "open with `gtkwave FILE waves/board.gtkw`"});
+
+bdda::cli::Command reg("board", [](CLI::App& app) {
+  auto args = std::make_shared<BoardArgs>();
+  auto* sub = app.add_subcommand(
+      "board",
+      "SystemC board (host, IDT7024, timer, ADSP-21062 ISS running firmware/bdda.asm) on a "
+      "program, compared with the golden model");
+  bdda::cli::add_motion_options(sub, args->motion);
+  sub->add_option("--clock-mhz", args->clock_mhz, "DSP clock (CLKIN) in MHz")
+      ->capture_default_str();
+  sub->add_option("--vcd", args->vcd, "VCD waves of the run (see waves/board.gtkw)");
+  sub->add_option("--firmware", args->firmware,
+                  "firmware image or .asm source (default: firmware/bdda.asm, built with bdda)");
+  sub->callback([args] {
+    const auto job = bdda::cli::load_job(args->motion);
+    const auto golden = bdda::run_buffered_dda(job.program, job.feed, job.taps);
+    auto board = make_job(job.program, job.feed, job.taps, job.dt_ms, args->clock_mhz,
+                          golden.samples.size());
+    board.config.vcd_file = args->vcd;
+    const auto image = firmware_image(args->firmware);
+    const auto r = bdda::sc::run_board(board.config, board.program, image, board.limit);
+    bdda::Trace trace = to_trace(r.samples);
+    const std::string divergence = bdda::first_divergence(golden, trace);
+    bdda::write_trace_csv(args->motion.trace, trace);
+    if (!args->motion.summary.empty()) {
+      nlohmann::json json;
+      if (divergence.empty()) {
+        trace.position = golden.position;
+        const auto errors = bdda::tick_errors(job.program, trace, job.feed);
+        json = bdda::cli::summary_to_json(bdda::summarize(job.program, trace, errors, job.dt_ms));
+      } else {
+        json["points"] = job.program.points.size();
+        json["blocks"] = board.program.blocks.size();
+        json["ticks"] = trace.samples.size();
+      }
+      json["method"] = "board";
+      json["feed_blu_per_tick"] = job.feed;
+      json["taps"] = job.taps;
+      json["dt_ms"] = job.dt_ms;
+      json["clock_mhz"] = args->clock_mhz;
+      json["match"] = divergence.empty();
+      json["first_divergence"] =
+          divergence.empty() ? nlohmann::json(nullptr) : nlohmann::json(divergence);
+      json["cycles"] = r.cycles;
+      json["instructions"] = r.instructions;
+      json["host_seconds"] = r.host_seconds;
+      json["simulated_seconds"] = r.simulated_seconds;
+      json["dsp_status"] =
+          bdda::dpram::to_string(static_cast<bdda::dpram::Status>(r.host.dsp_status));
+      json["dsp_error"] = bdda::dpram::to_string(static_cast<bdda::dpram::Error>(r.host.dsp_error));
+      json["dsp_error_code"] = r.host.dsp_error;
+      json["dsp_error_arg"] = r.host.dsp_error_arg;
+      json["iss_error"] =
+          r.dsp_error.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.dsp_error);
+      json["host_stop"] = bdda::sc::to_string(r.host.stop);
+      json["host_detail"] = r.host.detail;
+      json["underruns"] = r.host.underruns;
+      json["ticks"] = r.host.dsp_ticks;     // ticks of motion the DSP counted (DP_TICKS)
+      json["timer_ticks"] = r.timer_ticks;  // expiries of the board timer, boot included
+      json["samples"] = r.samples.size();
+      json["blocks_sent"] = r.host.blocks_sent;
+      json["dsp_external_accesses"] = r.dsp_accesses;
+      json["dsp_busy_stalls"] = r.dsp_busy_stalls;
+      json["dsp_busy_unheld"] = r.dsp_busy_unheld;
+      json["dpram_ordering_violations"] = r.ordering_violations;
+      json["block_slots"] = r.block_slots;
+      json["sample_slots"] = r.sample_slots;
+      bdda::cli::write_json(args->motion.summary, json);
+    }
+    bool failed = false;
+    if (dsp_failed(r)) {
+      std::cerr << "bdda board: the DSP did not finish: " << dsp_verdict(r) << "\n";
+      failed = true;
+    }
+    if (!divergence.empty()) {
+      std::cerr << "bdda board: the board differs from the golden model: " << divergence << "\n";
+      failed = true;
+    }
+    bdda::cli::exit_code() = failed ? 1 : 0;
+  });
+});
+
+}  // namespace
+
+// libsystemc.so refers to sc_main (its own main() calls it). `bdda` has its own main() and
+// starts the kernel with sc_start(), so this one is never called; it only satisfies the link.
+int sc_main(int, char*[]) {
+  return 1;
+}
