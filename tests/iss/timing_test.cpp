@@ -292,3 +292,31 @@ TEST(Timing, RunCanStopAfterEachExternalAccess) {
 }
 
 }  // namespace
+
+namespace {
+
+// A port that asks the core to end run() from inside the access (as the SystemC wrapper does
+// when an access schedules a board event).
+struct EndingPort : iss::ExternalPort {
+  iss::Core* core = nullptr;
+  uint32_t access(iss::ExternalAccess& a) override {
+    if (!a.write) a.data = 0;
+    core->end_run();
+    return 1;
+  }
+};
+
+TEST(Timing, EndRunFromThePortStopsAfterTheInstruction) {
+  EndingPort port;
+  iss::Core core(port);
+  port.core = &core;
+  const std::vector<u64> p = {NOP, mem_direct(1, 0x400000, false), NOP, NOP, IDLE};
+  for (size_t k = 0; k < p.size(); ++k) core.write_pm48(CODE + uint32_t(k), p[k]);
+  core.state().pc = CODE;
+  core.write_dm32(0x02, 0);  // WAIT = 0: the device's single cycle
+  EXPECT_EQ(core.run(1000), 2u);
+  EXPECT_EQ(core.state().pc, CODE + 2);
+  EXPECT_EQ(core.run(1000), 3u);
+}
+
+}  // namespace
