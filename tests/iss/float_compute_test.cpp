@@ -4,6 +4,7 @@
 
 #include <cstring>
 
+#include "adsp21062/core/compiled_compute.h"
 #include "adsp21062/core/compute.h"
 #include "words.h"
 
@@ -137,10 +138,18 @@ TEST(ComputeField, DualAddSubtract) {
   State s;
   s.set_rf(1, 10);
   s.set_rf(2, 3);
-  // Ra = R1 + R2 (Ra = R4), Rs = R1 - R2 (Rs = R5): bits 19..16 = 0111, 15..12 Rs, 11..8 Ra.
-  execute_compute(s, (0x7u << 16) | (5u << 12) | (4u << 8) | (1u << 4) | 2u);
+  // Ra = R1 + R2 (Ra = R4), Rs = R1 - R2 (Rs = R5): multifunction op6 0x07 (the shared table's
+  // encoding, after MAME), Rs in 15..12, Ra in 11..8.
+  execute_compute(s, (1u << 22) | (0x07u << 16) | (5u << 12) | (4u << 8) | (1u << 4) | 2u);
   EXPECT_EQ(s.rf(4), 13u);
   EXPECT_EQ(s.rf(5), 7u);
+  // Float: F6 = F1 + F2, F7 = F1 - F2 with 1.5 and 0.5.
+  s.mode1 = mode1::RND32;
+  s.r[1] = F(0x3FC00000);
+  s.r[2] = F(0x3F000000);
+  execute_compute(s, (1u << 22) | (0x0Fu << 16) | (7u << 12) | (6u << 8) | (1u << 4) | 2u);
+  EXPECT_EQ(s.r[6], F(0x40000000));
+  EXPECT_EQ(s.r[7], F(0x3F800000));
 }
 
 TEST(ComputeField, MultifunctionFixed) {
@@ -179,6 +188,41 @@ TEST(ComputeField, MrTransfers) {
   s.mrb.mr2 = 0x8000;
   execute_compute(s, (1u << 22) | (6u << 12) | (7u << 8));  // R7 = MR2B (sign-extended)
   EXPECT_EQ(s.rf(7), 0xFFFF8000u);
+}
+
+}  // namespace
+}  // namespace bdda::sharc::iss
+
+namespace bdda::sharc::iss {
+namespace {
+
+// The specialised handlers of the decode cache (compiled_compute.cpp) must give exactly what the
+// general interpreter gives, for every compute field and random operands and flags.
+TEST(ComputeField, CompiledHandlersMatchTheInterpreter) {
+  uint64_t seed = 12345;
+  auto next = [&] {
+    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+    return uint32_t(seed >> 32);
+  };
+  const uint32_t specials[] = {0, 1, 0x7FFFFFFF, 0x80000000, 0xFFFFFFFF, 2, 0xFFFFFFFE};
+  for (uint32_t op8 = 0; op8 < 0x70; ++op8) {
+    if (!alu_fixed_valid(op8)) continue;
+    for (int trial = 0; trial < 400; ++trial) {
+      State a;
+      for (int k = 0; k < 16; ++k) a.set_rf(k, trial < 49 ? specials[(k + trial) % 7] : next());
+      if (trial < 49) a.set_rf(2, specials[trial / 7]);
+      a.astat = next() & 0xFF0FFFFFu;
+      a.stky = next() & 0x3FFu;
+      a.mode1 = (trial & 1) ? mode1::ALUSAT : 0;
+      const uint32_t field = (op8 << 12) | (next() & 0xFFF);
+      State b = a;
+      execute_compute(a, field);
+      compile_compute(field).run(b);
+      ASSERT_EQ(a.r, b.r) << std::hex << "op 0x" << op8;
+      ASSERT_EQ(a.astat, b.astat) << std::hex << "op 0x" << op8;
+      ASSERT_EQ(a.stky, b.stky) << std::hex << "op 0x" << op8;
+    }
+  }
 }
 
 }  // namespace
