@@ -208,6 +208,13 @@ bool Host::top_up_blocks(bool& progress) {
     ++next_block_;
     --free;
   }
+  if (config_.corrupt_block_counter_after >= 0 &&
+      next_block_ >= static_cast<uint64_t>(config_.corrupt_block_counter_after) &&
+      !corrupted_) {
+    corrupted_ = true;  // fault injection: a counter more than a ring ahead of the reader
+    write(DP_BLK_WR, static_cast<uint16_t>(rd + geometry_.blk_slots + 1));
+    return true;
+  }
   if (next_block_ != first) {
     write(DP_BLK_WR, blk_wr_);  // publish after the data: the DSP never sees a half block
     report_.blocks_sent = next_block_;
@@ -226,7 +233,11 @@ bool Host::drain_samples(bool& progress) {
     return false;
   }
   if (tracing_) sample_fill_.write(static_cast<int>(fill));
+  const uint16_t rd_before = smp_rd_;
   for (unsigned i = 0; i < fill; ++i) {
+    if (config_.stop_draining_after >= 0 &&
+        trace_.size() >= static_cast<uint64_t>(config_.stop_draining_after))
+      break;  // fault injection: the host no longer takes samples
     const unsigned base = geometry_.smp_base + (smp_rd_ & (geometry_.smp_slots - 1)) * DP_SMP_WORDS;
     uint16_t w[DP_SMP_WORDS];
     for (unsigned k = 0; k < DP_SMP_WORDS; ++k) w[k] = read(base + k);
@@ -250,7 +261,7 @@ bool Host::drain_samples(bool& progress) {
       sample_v_.write(s.v);
     }
   }
-  if (fill > 0) {
+  if (smp_rd_ != rd_before) {
     write(DP_SMP_RD, smp_rd_);  // frees the slots for the DSP
     progress = true;
   }

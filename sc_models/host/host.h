@@ -81,6 +81,12 @@ struct HostConfig {
   sc_core::sc_time semaphore_timeout{100, sc_core::SC_MS};
   sc_core::sc_time stall_timeout{100, sc_core::SC_MS};
   bool stop_simulation = true;  // sc_stop() when finished
+  // Fault injection, to test the DSP's error paths (issue: "bad input and faults"):
+  // stop taking samples once this many are in the trace (a host that stops draining); -1: never.
+  int64_t stop_draining_after = -1;
+  // Once this many blocks are sent, publish a DP_BLK_WR that runs more than the ring's slots
+  // ahead of DP_BLK_RD (a malformed block stream); -1: never.
+  int64_t corrupt_block_counter_after = -1;
 };
 
 struct HostReport {
@@ -140,6 +146,7 @@ class Host : public sc_core::sc_module {
   Geometry geometry_;
   uint16_t blk_wr_ = 0;  // our DP_BLK_WR
   uint16_t smp_rd_ = 0;  // our DP_SMP_RD
+  bool corrupted_ = false;  // the injected block-counter fault has been sent
   uint16_t last_blk_rd_ = 0;
   uint64_t next_block_ = 0;
   std::vector<HostSample> trace_;

@@ -30,3 +30,30 @@ set_tests_properties(cli.paper_report PROPERTIES PASS_REGULAR_EXPRESSION "report
 set_property(TEST cli.golden_paper cli.golden_paper_sha256 cli.golden_gcode_nurbs
              cli.golden_gcode_nurbs_sha256 cli.golden_bad_gcode cli.golden_bad_taps
              cli.golden_needs_program cli.paper_report PROPERTY LABELS cli)
+
+# The board on other steps, feeds, taps and programs: exit 0 only when the trace equals golden.
+foreach(run "paper_du6;--case;paper;--du;6e-4" "paper_du2;--case;paper;--du;2e-4"
+            "mixed_taps8;${PROJECT_SOURCE_DIR}/examples/mixed.nc;--taps;8;--feed-mm-min;9000"
+            "nurbs_taps32;${PROJECT_SOURCE_DIR}/examples/paper_nurbs.nc;--taps;32;--feed-mm-min;6000")
+  list(POP_FRONT run name)
+  add_test(NAME cli.board_${name} COMMAND bdda board ${run} --trace ${out}/board_${name}.csv)
+  set_property(TEST cli.board_${name} PROPERTY LABELS cli)
+endforeach()
+
+# The timing budget: the measured maximum feed within 2 % of the predicted one, both where the
+# ring binds (2 ms: exactly F (N + 1) / 2 <= B - 1, so 963) and where the cycles bind (0.1 ms).
+add_test(NAME cli.budget_paper
+         COMMAND bdda budget --case paper --out ${out}/budget --summary ${out}/budget.json)
+add_test(NAME cli.budget_paper_check
+         COMMAND ${CMAKE_COMMAND} -DFILE=${out}/budget.json -DMAX_DIFF_PCT=2 -DEXPECT_F=963
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_budget.cmake)
+set_tests_properties(cli.budget_paper_check PROPERTIES DEPENDS cli.budget_paper)
+add_test(NAME cli.budget_cycle_bound
+         COMMAND bdda budget --case paper --dt-ms 0.1 --out ${out}/budget_fast
+                 --summary ${out}/budget_fast.json)
+add_test(NAME cli.budget_cycle_bound_check
+         COMMAND ${CMAKE_COMMAND} -DFILE=${out}/budget_fast.json -DMAX_DIFF_PCT=2
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_budget.cmake)
+set_tests_properties(cli.budget_cycle_bound_check PROPERTIES DEPENDS cli.budget_cycle_bound)
+set_property(TEST cli.budget_paper cli.budget_paper_check cli.budget_cycle_bound
+             cli.budget_cycle_bound_check PROPERTY LABELS cli)

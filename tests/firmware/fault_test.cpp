@@ -1,0 +1,116 @@
+// Bad input and faults (issue: firmware): an oversize block, a malformed block stream, a host
+// that stops draining samples, a feed above the budget. The firmware reports the documented
+// error code, the host shows it, the trace up to the fault equals the golden trace, and
+// nothing hangs.
+#include <gtest/gtest.h>
+
+#include "bdda/golden/methods.h"
+#include "board/board_run.h"
+#include "dpram_protocol.h"
+
+namespace bdda::sc {
+namespace {
+
+// A zigzag of `n` blocks of about 1000 BLU.
+MotionProgram zigzag(int n) {
+  MotionProgram p;
+  p.start = Point3{0, 0, 0};
+  for (int i = 1; i <= n; ++i) p.blocks.push_back(Point3{1000 * i, (i % 2) * 300, (i % 3) * 7});
+  return p;
+}
+
+// The golden trace of the first `blocks` blocks of a program.
+Trace golden(const MotionProgram& p, std::size_t blocks) {
+  Program prog;
+  prog.points.push_back({p.start.x, p.start.y, p.start.z});
+  for (std::size_t i = 0; i < blocks; ++i)
+    prog.points.push_back({p.blocks[i].x, p.blocks[i].y, p.blocks[i].z});
+  return run_buffered_dda(prog, p.feed, 1 << p.taps_log2);
+}
+
+// True when `trace` is a prefix of `expected`.
+::testing::AssertionResult is_prefix(const std::vector<HostSample>& trace, const Trace& expected) {
+  if (trace.size() > expected.samples.size())
+    return ::testing::AssertionFailure() << trace.size() << " samples, golden has "
+                                         << expected.samples.size();
+  for (std::size_t i = 0; i < trace.size(); ++i) {
+    const auto& e = expected.samples[i];
+    const auto& s = trace[i];
+    if (s.t != e.t || s.x != e.r[0] || s.y != e.r[1] || s.z != e.r[2] || s.v != e.v)
+      return ::testing::AssertionFailure() << "sample " << i + 1 << " differs from golden";
+  }
+  return ::testing::AssertionSuccess();
+}
+
+BoardRun run(const MotionProgram& p, const BoardConfig& config = {}) {
+  const auto image = load_firmware(BDDA_FIRMWARE_IMAGE);
+  return run_board(config, p, image, sc_core::sc_time(10, sc_core::SC_SEC));
+}
+
+TEST(FirmwareFaults, OversizeBlockIsRejectedWithItsIndex) {
+  MotionProgram p = zigzag(40);
+  p.blocks[30] = Point3{p.blocks[29].x + 40000, 0, 0};  // |dx| = 40000 > 32767
+  const BoardRun r = run(p);
+  EXPECT_EQ(r.host.stop, HostStop::dsp_error) << r.host.detail;
+  EXPECT_EQ(r.host.dsp_status, DP_ST_ERROR);
+  EXPECT_EQ(r.host.dsp_error, DP_E_BLOCK_OVERSIZE);
+  EXPECT_EQ(r.host.dsp_error_arg, 30);
+  EXPECT_TRUE(r.dsp_error.empty()) << r.dsp_error;
+  EXPECT_GT(r.samples.size(), 10u);  // motion had begun: MAIN runs up to B - 1 entries ahead
+  EXPECT_TRUE(is_prefix(r.samples, golden(p, 30)));
+}
+
+TEST(FirmwareFaults, MalformedBlockStreamIsRejected) {
+  MotionProgram p = zigzag(400);
+  BoardConfig c;
+  c.host.corrupt_block_counter_after = 200;
+  const BoardRun r = run(p, c);
+  EXPECT_EQ(r.host.stop, HostStop::dsp_error) << r.host.detail;
+  EXPECT_EQ(r.host.dsp_error, DP_E_BLOCK_STREAM);
+  EXPECT_TRUE(is_prefix(r.samples, golden(p, 400)));
+}
+
+TEST(FirmwareFaults, HostThatStopsDrainingOverflowsTheSampleRing) {
+  MotionProgram p = zigzag(200);
+  BoardConfig c;
+  c.host.stop_draining_after = 10;
+  const BoardRun r = run(p, c);
+  EXPECT_EQ(r.host.stop, HostStop::dsp_error) << r.host.detail;
+  EXPECT_EQ(r.host.dsp_error, DP_E_SAMPLE_OVERFLOW);
+  // The DSP posted a full ring (256 slots) and stopped at the next sample.
+  EXPECT_EQ(r.host.dsp_ticks, 256u + 10u);
+  ASSERT_EQ(r.samples.size(), 10u);
+  EXPECT_TRUE(is_prefix(r.samples, golden(p, 200)));
+}
+
+// F (N + 1) / 2 must not exceed B - 1 = 8191: at N = 16, F = 963 is the largest feed.
+TEST(FirmwareFaults, FeedAboveTheRingBudgetIsRefused) {
+  MotionProgram p = zigzag(20);
+  p.feed = 964;
+  const BoardRun r = run(p);
+  EXPECT_EQ(r.host.stop, HostStop::dsp_error) << r.host.detail;
+  EXPECT_EQ(r.host.dsp_error, DP_E_FEED_BUDGET);
+  EXPECT_TRUE(r.samples.empty());
+}
+
+TEST(FirmwareFaults, FeedAtTheRingBudgetRunsClean) {
+  MotionProgram p = zigzag(60);
+  p.feed = 963;
+  const BoardRun r = run(p);
+  EXPECT_EQ(r.host.stop, HostStop::done) << r.host.detail;
+  EXPECT_EQ(r.host.underruns, 0u);
+  const Trace g = golden(p, 60);
+  EXPECT_EQ(r.samples.size(), g.samples.size());
+  EXPECT_TRUE(is_prefix(r.samples, g));
+}
+
+TEST(FirmwareFaults, TooManyTapsIsAParameterError) {
+  MotionProgram p = zigzag(5);
+  p.taps_log2 = DP_TAPS_LOG2_MAX + 1;
+  const BoardRun r = run(p);
+  EXPECT_EQ(r.host.dsp_error, DP_E_PARAM);
+  EXPECT_TRUE(r.samples.empty());
+}
+
+}  // namespace
+}  // namespace bdda::sc
