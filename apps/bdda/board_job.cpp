@@ -30,19 +30,17 @@ sharc::Image firmware_image(const std::string& override_path,
         .image;
   }
   if (!override_path.empty()) return sc::load_firmware(override_path, BDDA_FIRMWARE_DIR);
-  if (std::filesystem::exists(BDDA_FIRMWARE_IMAGE))
-    return sc::load_firmware(BDDA_FIRMWARE_IMAGE);
+  if (std::filesystem::exists(BDDA_FIRMWARE_IMAGE)) return sc::load_firmware(BDDA_FIRMWARE_IMAGE);
   return sc::load_firmware(BDDA_FIRMWARE_SOURCE, BDDA_FIRMWARE_DIR);
 }
 
 BoardJob make_job(const Program& program, std::int32_t feed, int taps, double dt_ms,
                   double clock_mhz, std::size_t expected_ticks) {
   if (!(clock_mhz > 0 && clock_mhz <= 1000))
-    throw ValidationError("--clock-mhz must be in (0, 1000], got " +
-                                std::to_string(clock_mhz));
+    throw ValidationError("--clock-mhz must be in (0, 1000], got " + std::to_string(clock_mhz));
   if (feed < 1 || feed > DP_FEED_MAX)
     throw ValidationError("F = " + std::to_string(feed) + " BLU/tick is outside 1.." +
-                                std::to_string(DP_FEED_MAX) + ", the DSP's budget");
+                          std::to_string(DP_FEED_MAX) + ", the DSP's budget");
   BoardJob j;
   // sc_time has 1 ps resolution: the clock period is rounded to whole picoseconds.
   j.config.dsp_clock = sc_core::sc_time(std::round(1e6 / clock_mhz), sc_core::SC_PS);
@@ -75,8 +73,7 @@ std::string dsp_verdict(const sc::BoardRun& r) {
            " s) before the host finished";
   std::string s = std::string("host: ") + sc::to_string(r.host.stop) + " (" + r.host.detail +
                   "), DSP status " +
-                  dpram::to_string(static_cast<dpram::Status>(r.host.dsp_status)) +
-                  ", error " +
+                  dpram::to_string(static_cast<dpram::Status>(r.host.dsp_status)) + ", error " +
                   dpram::to_string(static_cast<dpram::Error>(r.host.dsp_error));
   if (r.host.dsp_error != DP_E_NONE) s += " (arg " + std::to_string(r.host.dsp_error_arg) + ")";
   return s;
@@ -132,4 +129,4 @@ Trace run_in_child(const BoardJob& job, const sharc::Image& image, std::string* 
   return read_trace_csv(csv, "board trace");
 }
 
-}  // namespace cli
+}  // namespace bdda::cli

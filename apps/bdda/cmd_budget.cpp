@@ -40,14 +40,13 @@ json profile(const bdda::cli::BoardJob& job, const bdda::sharc::Image& image,
              std::uint64_t timeline_tick) {
   const auto layout = bdda::budget::FirmwareLayout::from_image(image);
   std::unique_ptr<bdda::budget::Profiler> profiler;
-  const auto r = bdda::sc::run_board(job.config, job.program, image, job.limit,
-                                     [&](bdda::sharc::iss::Core& core) {
-                                       profiler = std::make_unique<bdda::budget::Profiler>(
-                                           layout, core, timeline_tick,
-                                           static_cast<std::uint64_t>(
-                                               std::llround(clock_mhz * 1000 * dt_ms)));
-                                       return profiler.get();
-                                     });
+  const auto r = bdda::sc::run_board(
+      job.config, job.program, image, job.limit, [&](bdda::sharc::iss::Core& core) {
+        profiler = std::make_unique<bdda::budget::Profiler>(
+            layout, core, timeline_tick,
+            static_cast<std::uint64_t>(std::llround(clock_mhz * 1000 * dt_ms)));
+        return profiler.get();
+      });
   if (bdda::cli::dsp_failed(r))
     throw bdda::ValidationError("the profiled run did not finish: " + bdda::cli::dsp_verdict(r));
   profiler->finish(r.cycles);
@@ -68,16 +67,20 @@ json profile(const bdda::cli::BoardJob& job, const bdda::sharc::Image& image,
   j["block_cycles"] = {{"mean", b.block_mean}, {"max", b.block_max}, {"blocks", facts.blocks}};
   j["cycles_per_step"] = b.cycles_per_step;
   for (const auto& l : b.loops)
-    j["loops"].push_back({{"name", l.name}, {"moving_axes", l.moving_axes}, {"steps", l.steps},
+    j["loops"].push_back({{"name", l.name},
+                          {"moving_axes", l.moving_axes},
+                          {"steps", l.steps},
                           {"cycles_per_step", static_cast<double>(l.cycles) / l.steps}});
   j["main_cycles_per_entry"] = b.main_cycles_per_blu;
-  j["chunk_cycles"] = profiler->chunks() ? static_cast<double>(profiler->main_other_cycles()) /
-                                               profiler->chunks()
-                                         : 0.0;
-  j["shares"] = {{"main", b.share_main}, {"isr", b.share_isr}, {"mailbox_isr", b.share_mailbox},
+  j["chunk_cycles"] = profiler->chunks()
+                          ? static_cast<double>(profiler->main_other_cycles()) / profiler->chunks()
+                          : 0.0;
+  j["shares"] = {{"main", b.share_main},
+                 {"isr", b.share_isr},
+                 {"mailbox_isr", b.share_mailbox},
                  {"idle", b.share_idle}};
-  j["predicted"] = {{"f_cycles", b.f_cycles}, {"f_ring", b.f_ring}, {"f", b.f_predicted},
-                    {"binding", b.binding}};
+  j["predicted"] = {
+      {"f_cycles", b.f_cycles}, {"f_ring", b.f_ring}, {"f", b.f_predicted}, {"binding", b.binding}};
   j["entries"] = facts.entries;
   j["underruns"] = r.host.underruns;
   j["total_cycles"] = profiler->total_cycles();
@@ -104,8 +107,8 @@ std::int32_t fluid_prediction(const bdda::Program& program, const json& j, int t
   m.chunk_cycles = j["chunk_cycles"];
   m.taps = taps;
   // Cycles per step of each loop as measured, else its length (firmware/bdda.asm).
-  std::map<std::string, double> step = {{"XYZ", 7}, {"XY (Z still)", 6}, {"YZ (X still)", 5},
-                                        {"XZ (Y still)", 6}};
+  std::map<std::string, double> step = {
+      {"XYZ", 7}, {"XY (Z still)", 6}, {"YZ (X still)", 5}, {"XZ (Y still)", 6}};
   for (const auto& l : j["loops"]) step[l["name"].get<std::string>()] = l["cycles_per_step"];
   const auto plan = bdda::plan_blocks(program);
   bdda::Point a = plan.start;
@@ -113,8 +116,10 @@ std::int32_t fluid_prediction(const bdda::Program& program, const json& j, int t
     const auto& e = plan.blocks[i];
     const bool x = e[0] != a[0], y = e[1] != a[1], z = e[2] != a[2];
     // The firmware's choice (dda_chunk): Z still, else X still, else Y still, else XYZ.
-    m.step_cycles.push_back(!z ? step["XY (Z still)"] : !x ? step["YZ (X still)"]
-                                 : !y ? step["XZ (Y still)"] : step["XYZ"]);
+    m.step_cycles.push_back(!z   ? step["XY (Z still)"]
+                            : !x ? step["YZ (X still)"]
+                            : !y ? step["XZ (Y still)"]
+                                 : step["XYZ"]);
     m.lengths.push_back(plan.lengths[i]);
     a = e;
   }
@@ -142,7 +147,8 @@ std::int32_t measure_max_feed(const bdda::Program& program, std::int32_t predict
     probes.push_back({{"feed", f}, {"clean", ok}});
     return ok;
   };
-  std::int32_t lo = std::max(1, predicted * 9 / 10), hi = std::min(DP_FEED_MAX, predicted * 11 / 10 + 2);
+  std::int32_t lo = std::max(1, predicted * 9 / 10),
+               hi = std::min(DP_FEED_MAX, predicted * 11 / 10 + 2);
   while (lo > 1 && !clean(lo)) lo = std::max(1, lo / 2);
   while (hi < DP_FEED_MAX && clean(hi)) {
     lo = hi;
@@ -175,36 +181,44 @@ void write_plots(const std::string& dir, const json& j, double dt_ms, std::ostre
     }
   }
   std::string why;
-  bdda::report::Plot occ{"occupancy.png", "Ring buffer: entries written ahead of the selection (w - r) at each tick",
-                         "t of motion (s)", "entries", {{"occupancy.dat", "1:2", "w - r", "lines"}}, "", false};
-  if (bdda::report::render(dir, occ, &why)) md << "![occupancy](occupancy.png)\n\n";
-  else md << "*occupancy plot not drawn: " << why << "*\n\n";
-  bdda::report::Plot tl{"timeline.png", fmt::format("One tick (tick {}): MAIN, ISR and IDLE from the cycle counts", j["timeline_tick"].get<std::uint64_t>()),
-                        "DSP cycles from the timer interrupt", "",
-                        {{"timeline.dat", "(sqrt($1*$2)):3:1:2:($3-0.35):($3+0.35):4", "",
-                          "boxxyerror lc variable fill solid 0.7 noborder"}},
-                        fmt::format("set ytics ('IDLE' 1, 'MAIN' 2, 'ISR' 3, 'mailbox' 4)\nset yrange [0.3:4.7]\n"
-                                    "unset key\nset logscale x 10\nset xrange [1:{}]",
-                                    j["cycles_per_tick"].get<std::uint64_t>()),
-                        false};
-  if (bdda::report::render(dir, tl, &why)) md << "![timeline](timeline.png)\n\n";
-  else md << "*timeline not drawn: " << why << "*\n\n";
+  bdda::report::Plot occ{"occupancy.png",
+                         "Ring buffer: entries written ahead of the selection (w - r) at each tick",
+                         "t of motion (s)",
+                         "entries",
+                         {{"occupancy.dat", "1:2", "w - r", "lines"}},
+                         "",
+                         false};
+  if (bdda::report::render(dir, occ, &why))
+    md << "![occupancy](occupancy.png)\n\n";
+  else
+    md << "*occupancy plot not drawn: " << why << "*\n\n";
+  bdda::report::Plot tl{
+      "timeline.png",
+      fmt::format("One tick (tick {}): MAIN, ISR and IDLE from the cycle counts",
+                  j["timeline_tick"].get<std::uint64_t>()),
+      "DSP cycles from the timer interrupt",
+      "",
+      {{"timeline.dat", "(sqrt($1*$2)):3:1:2:($3-0.35):($3+0.35):4", "",
+        "boxxyerror lc variable fill solid 0.7 noborder"}},
+      fmt::format("set ytics ('IDLE' 1, 'MAIN' 2, 'ISR' 3, 'mailbox' 4)\nset yrange [0.3:4.7]\n"
+                  "unset key\nset logscale x 10\nset xrange [1:{}]",
+                  j["cycles_per_tick"].get<std::uint64_t>()),
+      false};
+  if (bdda::report::render(dir, tl, &why))
+    md << "![timeline](timeline.png)\n\n";
+  else
+    md << "*timeline not drawn: " << why << "*\n\n";
 }
 
 bdda::cli::Command reg("budget", [](CLI::App& app) {
   auto a = std::make_shared<BudgetArgs>();
   auto* sub = app.add_subcommand(
       "budget", "Timing budget of the firmware on the cycle-accurate board (MAIN / ISR / IDLE)");
-  auto* c = sub->add_option("--case", a->motion.case_name, "built-in case")->check(CLI::IsMember({"paper"}));
-  sub->add_option("FILE", a->motion.file, "G-code program")->excludes(c);
-  sub->add_option("--du", a->motion.du, "CAM parameter step")->capture_default_str();
-  sub->add_option("--feed-mm-min", a->motion.feed_mm_min, "feed of the profiled run (default 12000)");
-  sub->add_option("--dt-ms", a->motion.dt_ms, "sampling period")->capture_default_str();
-  sub->add_option("--taps", a->motion.taps, "feed filter taps")->capture_default_str();
+  bdda::cli::add_motion_options(sub, a->motion, false);  // --summary: the budget JSON
   sub->add_option("--clock-mhz", a->clock_mhz, "DSP clock")->capture_default_str();
   sub->add_option("--out", a->out, "report folder")->capture_default_str();
-  sub->add_option("--timeline-tick", a->timeline_tick, "tick drawn in the timeline (0: mid-motion)");
-  sub->add_option("--summary", a->motion.summary, "budget JSON to write (also OUT/budget.json)");
+  sub->add_option("--timeline-tick", a->timeline_tick,
+                  "tick drawn in the timeline (0: mid-motion)");
   sub->add_flag("!--no-measure", a->measure, "skip the measured maximum feed");
   sub->callback([a] {
     const auto job = bdda::cli::load_job(a->motion);
@@ -215,7 +229,8 @@ bdda::cli::Command reg("budget", [](CLI::App& app) {
     auto profile_at = [&](std::int32_t feed) {
       const auto ticks = bdda::run_buffered_dda(job.program, feed, job.taps).samples.size();
       const std::uint64_t tick = a->timeline_tick ? a->timeline_tick : 2 + ticks / 2 + 100;
-      const auto board = bdda::cli::make_job(job.program, feed, job.taps, job.dt_ms, a->clock_mhz, ticks);
+      const auto board =
+          bdda::cli::make_job(job.program, feed, job.taps, job.dt_ms, a->clock_mhz, ticks);
       json p = json::parse(bdda::cli::in_child([&] {
         return profile(board, image, job.program, job.dt_ms, a->clock_mhz, job.taps, tick).dump();
       }));
@@ -225,7 +240,8 @@ bdda::cli::Command reg("budget", [](CLI::App& app) {
     };
     json j = profile_at(job.feed);
     for (int refine = 0; refine < 2; ++refine) {
-      const std::int32_t f = j["predicted"]["f"], profiled = j["feed"], ring = j["predicted"]["f_ring"];
+      const std::int32_t f = j["predicted"]["f"], profiled = j["feed"],
+                         ring = j["predicted"]["f_ring"];
       if (f >= ring || std::abs(f - profiled) <= profiled / 20) break;
       j = profile_at(f);
     }
@@ -250,10 +266,11 @@ bdda::cli::Command reg("budget", [](CLI::App& app) {
     std::filesystem::create_directories(a->out);
     std::ofstream md(a->out + "/budget.md");
     md << "# Timing budget\n\n"
-       << fmt::format("Program `{}`, profiled at F = {} BLU/tick (the program's: {}), N = {}, dt = {} ms, "
-                      "DSP at {} MHz: {} cycles per tick.\n\n",
-                      job.program.name, j["feed"].get<int>(), job.feed, job.taps, job.dt_ms,
-                      a->clock_mhz, j["cycles_per_tick"].get<std::uint64_t>());
+       << fmt::format(
+              "Program `{}`, profiled at F = {} BLU/tick (the program's: {}), N = {}, dt = {} ms, "
+              "DSP at {} MHz: {} cycles per tick.\n\n",
+              job.program.name, j["feed"].get<int>(), job.feed, job.taps, job.dt_ms, a->clock_mhz,
+              j["cycles_per_tick"].get<std::uint64_t>());
     md << "| quantity | value |\n|---|---|\n";
     md << fmt::format("| ISR cycles per tick (min / mean / max) | {} / {:.1f} / {} |\n",
                       j["isr_cycles"]["min"].get<int>(), j["isr_cycles"]["mean"].get<double>(),
@@ -266,17 +283,22 @@ bdda::cli::Command reg("budget", [](CLI::App& app) {
                         l["steps"].get<std::uint64_t>());
     md << fmt::format("| MAIN's work per entry (blocks + loops + bookkeeping) | {:.3f} cycles |\n",
                       j["main_cycles_per_entry"].get<double>());
-    md << fmt::format("| shares MAIN / ISR / mailbox / IDLE | {:.2f} % / {:.2f} % / {:.3f} % / {:.2f} % |\n",
-                      100 * j["shares"]["main"].get<double>(), 100 * j["shares"]["isr"].get<double>(),
-                      100 * j["shares"]["mailbox_isr"].get<double>(), 100 * j["shares"]["idle"].get<double>());
+    md << fmt::format(
+        "| shares MAIN / ISR / mailbox / IDLE | {:.2f} % / {:.2f} % / {:.3f} % / {:.2f} % |\n",
+        100 * j["shares"]["main"].get<double>(), 100 * j["shares"]["isr"].get<double>(),
+        100 * j["shares"]["mailbox_isr"].get<double>(), 100 * j["shares"]["idle"].get<double>());
     md << fmt::format("| predicted max feed: cycle bound / ring bound | {} / {} BLU/tick |\n",
                       j["predicted"]["f_cycles"].get<int>(), j["predicted"]["f_ring"].get<int>());
-    md << fmt::format("| predicted max feed (the fluid model of the measured costs) | {} BLU/tick = {:.2f} m/min |\n",
-                      predicted, bdda::budget::feed_m_min(predicted, job.dt_ms));
+    md << fmt::format(
+        "| predicted max feed (the fluid model of the measured costs) | {} BLU/tick = {:.2f} m/min "
+        "|\n",
+        predicted, bdda::budget::feed_m_min(predicted, job.dt_ms));
     if (j.contains("measured"))
-      md << fmt::format("| measured max feed (first underrun above it) | {} BLU/tick = {:.2f} m/min ({:+.2f} % from the prediction) |\n",
-                        j["measured"]["f"].get<int>(), j["measured"]["m_min"].get<double>(),
-                        -j["measured"]["difference_pct"].get<double>());
+      md << fmt::format(
+          "| measured max feed (first underrun above it) | {} BLU/tick = {:.2f} m/min ({:+.2f} % "
+          "from the prediction) |\n",
+          j["measured"]["f"].get<int>(), j["measured"]["m_min"].get<double>(),
+          -j["measured"]["difference_pct"].get<double>());
     md << "\n";
     write_plots(a->out, j, job.dt_ms, md);
     md.close();

@@ -26,7 +26,8 @@ std::string mm(std::int32_t blu) {
 bdda::cli::Command reg("cam", [](CLI::App& app) {
   auto args = std::make_shared<CamArgs>();
   auto* sub = app.add_subcommand("cam", "Segment a program's curves at du and write G01 G-code");
-  auto* c = sub->add_option("--case", args->case_name, "built-in case")->check(CLI::IsMember({"paper"}));
+  auto* c =
+      sub->add_option("--case", args->case_name, "built-in case")->check(CLI::IsMember({"paper"}));
   sub->add_option("FILE", args->file, "G-code program")->excludes(c);
   sub->add_option("--du", args->du, "parameter step")->capture_default_str();
   sub->add_option("--feed-mm-min", args->feed, "F word to write when the program has none")
@@ -35,8 +36,8 @@ bdda::cli::Command reg("cam", [](CLI::App& app) {
   sub->callback([args] {
     if (args->case_name.empty() && args->file.empty())
       throw bdda::ValidationError("give the program: --case paper or a G-code FILE");
-    const bdda::Part part = args->case_name == "paper" ? bdda::paper_part()
-                                                       : bdda::parse_gcode_file(args->file);
+    const bdda::Part part =
+        args->case_name == "paper" ? bdda::paper_part() : bdda::parse_gcode_file(args->file);
     const bdda::Program prog = bdda::segment_part(part, args->du);
     std::ofstream out(args->out);
     if (!out) throw bdda::InputError(args->out, 0, 0, "cannot open for writing");

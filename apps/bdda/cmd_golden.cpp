@@ -29,8 +29,8 @@ bdda::cli::Command reg("golden", [](CLI::App& app) {
     bdda::write_trace_csv(args->motion.trace, trace);
     if (!args->motion.summary.empty()) {
       const auto errors = bdda::tick_errors(job.program, trace, job.feed);
-      auto json = bdda::cli::summary_to_json(
-          bdda::summarize(job.program, trace, errors, job.dt_ms));
+      auto json =
+          bdda::cli::summary_to_json(bdda::summarize(job.program, trace, errors, job.dt_ms));
       json["method"] = args->method;
       json["feed_blu_per_tick"] = job.feed;
       json["taps"] = job.taps;

@@ -8,8 +8,9 @@
 
 namespace bdda::cli {
 
-void add_motion_options(CLI::App* sub, MotionOptions& o) {
-  auto* c = sub->add_option("--case", o.case_name, "built-in case")->check(CLI::IsMember({"paper"}));
+void add_motion_options(CLI::App* sub, MotionOptions& o, bool with_trace) {
+  auto* c =
+      sub->add_option("--case", o.case_name, "built-in case")->check(CLI::IsMember({"paper"}));
   auto* f = sub->add_option("FILE", o.file, "G-code program (G00/G01, G06.2)");
   c->excludes(f);
   f->excludes(c);
@@ -19,7 +20,7 @@ void add_motion_options(CLI::App* sub, MotionOptions& o) {
   sub->add_option("--dt-ms", o.dt_ms, "sampling period (timer interrupt) in ms")
       ->capture_default_str();
   sub->add_option("--taps", o.taps, "feed filter taps N (a power of two)")->capture_default_str();
-  sub->add_option("--trace", o.trace, "trace CSV to write (t,x,y,z,v)")->required();
+  if (with_trace) sub->add_option("--trace", o.trace, "trace CSV to write (t,x,y,z,v)")->required();
   sub->add_option("--summary", o.summary, "summary JSON to write");
 }
 

@@ -28,7 +28,8 @@ struct MotionOptions {
 
 inline constexpr double kDefaultFeedMmMin = 12000;
 
-void add_motion_options(CLI::App* sub, MotionOptions& options);
+// `with_trace`: add the required --trace (every command but `budget`, which writes no trace).
+void add_motion_options(CLI::App* sub, MotionOptions& options, bool with_trace = true);
 
 // A loaded, segmented job with the feed resolved to BLU per tick.
 struct Job {

@@ -26,7 +26,8 @@ Budget summarize(const Profiler& p, const RunFacts& f) {
     block_sum += c;
     b.block_max = std::max(b.block_max, c);
   }
-  b.block_mean = p.block_cycles().empty() ? 0 : static_cast<double>(block_sum) / p.block_cycles().size();
+  b.block_mean =
+      p.block_cycles().empty() ? 0 : static_cast<double>(block_sum) / p.block_cycles().size();
   std::uint64_t steps = 0, loop_cycles = 0;
   for (const auto& l : p.loops())
     if (l.steps) {
@@ -97,7 +98,9 @@ bool fluid_runs_clean(const FluidModel& m, std::int32_t feed) {
   return false;
 }
 
-double feed_m_min(std::int32_t f, double dt_ms) { return f / 1000.0 / (dt_ms / 1000.0) * 60.0 / 1000.0; }
+double feed_m_min(std::int32_t f, double dt_ms) {
+  return f / 1000.0 / (dt_ms / 1000.0) * 60.0 / 1000.0;
+}
 
 std::int32_t largest_clean_feed(std::int32_t hi, const std::function<bool(std::int32_t)>& clean) {
   if (hi < 1 || !clean(1)) return 0;

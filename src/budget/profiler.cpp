@@ -38,9 +38,9 @@ FirmwareLayout FirmwareLayout::from_image(const sharc::Image& image) {
     const char* first_after_do;
     int axes;
   };
-  for (auto [end_name, name, axes] : {Known{"xyz_end", "XYZ", 3}, Known{"xy_end", "XY (Z still)", 2},
-                                      Known{"yz_end", "YZ (X still)", 2},
-                                      Known{"xz_end", "XZ (Y still)", 2}}) {
+  for (auto [end_name, name, axes] :
+       {Known{"xyz_end", "XYZ", 3}, Known{"xy_end", "XY (Z still)", 2},
+        Known{"yz_end", "YZ (X still)", 2}, Known{"xz_end", "XZ (Y still)", 2}}) {
     const std::uint32_t last = sym(end_name);
     // The DO instruction is the nearest earlier word whose DO target is `last`: walk back.
     std::uint32_t first = last;
@@ -77,7 +77,10 @@ const char* context_name(Context c) {
 
 Profiler::Profiler(const FirmwareLayout& layout, sharc::iss::Core& core,
                    std::uint64_t timeline_tick, std::uint64_t cycles_per_tick)
-    : layout_(layout), core_(core), timeline_tick_(timeline_tick), cycles_per_tick_(cycles_per_tick) {
+    : layout_(layout),
+      core_(core),
+      timeline_tick_(timeline_tick),
+      cycles_per_tick_(cycles_per_tick) {
   for (const auto& l : layout_.loops) loops_.push_back({l.name, l.moving_axes, 0, 0});
 }
 

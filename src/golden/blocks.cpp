@@ -65,9 +65,9 @@ BlockGeometry block_geometry(const Point& a, const Point& end) {
   for (int i = 0; i < 3; ++i) {
     const std::int64_t d = static_cast<std::int64_t>(end[i]) - a[i];
     if (std::llabs(d) > kMaxBlockDelta)
-      throw ValidationError(fmt::format(
-          "block to ({}, {}, {}) moves axis {} by {} BLU; the limit is {} per block", end[0],
-          end[1], end[2], "XYZ"[i], d, kMaxBlockDelta));
+      throw ValidationError(
+          fmt::format("block to ({}, {}, {}) moves axis {} by {} BLU; the limit is {} per block",
+                      end[0], end[1], end[2], "XYZ"[i], d, kMaxBlockDelta));
     g.delta[i] = static_cast<std::int32_t>(d);
     s += static_cast<std::uint64_t>(d * d);
   }

@@ -2,8 +2,8 @@
 // error of paper Fig. 7.
 #include "bdda/golden/cam.h"
 
-#include <Eigen/Geometry>
 #include <fmt/format.h>
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <limits>

@@ -19,9 +19,8 @@ std::int32_t feed_blu_per_tick(double feed_mm_min, double dt_ms) {
   // F = round(feed_mm_per_min * 1000 / 60 * dt_s)
   const double f = std::round(feed_mm_min * 1000.0 / 60.0 * (dt_ms / 1000.0));
   if (f < 1 || f > kMaxFeed)
-    throw ValidationError(fmt::format(
-        "feed {} mm/min at {} ms gives {} BLU/tick; it must be 1..{}", feed_mm_min, dt_ms, f,
-        kMaxFeed));
+    throw ValidationError(fmt::format("feed {} mm/min at {} ms gives {} BLU/tick; it must be 1..{}",
+                                      feed_mm_min, dt_ms, f, kMaxFeed));
   return static_cast<std::int32_t>(f);
 }
 

@@ -84,7 +84,8 @@ class Parser {
         i = close + 1;
       } else if (c == ';') {
         break;
-      } else if (c == '%' && words.empty() && text.find_first_not_of(" \t%", i) == std::string::npos) {
+      } else if (c == '%' && words.empty() &&
+                 text.find_first_not_of(" \t%", i) == std::string::npos) {
         break;  // tape start/end mark
       } else if (std::isalpha(static_cast<unsigned char>(c))) {
         const int col = static_cast<int>(i) + 1;
@@ -103,7 +104,8 @@ class Parser {
           fail(line_, static_cast<int>(num_start) + 1,
                fmt::format("expected a number after '{}'", letter));
         const std::string num = text.substr(num_start, j - num_start);
-        words.push_back({letter, std::strtod(num.c_str(), nullptr), col, std::string(1, letter) + num});
+        words.push_back(
+            {letter, std::strtod(num.c_str(), nullptr), col, std::string(1, letter) + num});
         i = j;
       } else {
         fail(line_, static_cast<int>(i) + 1,
@@ -123,26 +125,44 @@ class Parser {
     for (const auto& w : words) {
       if (w.letter == 'G') {
         const int g = g_tenths(w.value);
-        if (std::fabs(w.value * 10.0 - g) > 1e-9) fail(w, fmt::format("unsupported G code '{}'", w.text));
+        if (std::fabs(w.value * 10.0 - g) > 1e-9)
+          fail(w, fmt::format("unsupported G code '{}'", w.text));
         std::optional<Mode> m;
         switch (g) {
-          case 0: m = Mode::kRapid; break;
-          case 10: m = Mode::kLinear; break;
-          case 62: m = Mode::kNurbs; break;
-          case 170: break;  // XY plane: the only plane there is for a contour here
-          case 200: inch_ = true; break;
-          case 210: inch_ = false; break;
-          case 900: incremental_ = false; break;
-          case 910: incremental_ = true; break;
-          case 940: break;  // feed per minute: the only feed mode
+          case 0:
+            m = Mode::kRapid;
+            break;
+          case 10:
+            m = Mode::kLinear;
+            break;
+          case 62:
+            m = Mode::kNurbs;
+            break;
+          case 170:
+            break;  // XY plane: the only plane there is for a contour here
+          case 200:
+            inch_ = true;
+            break;
+          case 210:
+            inch_ = false;
+            break;
+          case 900:
+            incremental_ = false;
+            break;
+          case 910:
+            incremental_ = true;
+            break;
+          case 940:
+            break;  // feed per minute: the only feed mode
           default:
             fail(w, fmt::format("unsupported G code '{}'; supported: G00 G01 G06.2 G17 G20 G21 "
                                 "G90 G91 G94",
                                 w.text));
         }
         if (m) {
-          if (motion) fail(w, fmt::format("two motion codes in one block ('{}' and '{}')",
-                                          motion_word->text, w.text));
+          if (motion)
+            fail(w, fmt::format("two motion codes in one block ('{}' and '{}')", motion_word->text,
+                                w.text));
           motion = m;
           motion_word = &w;
         }
@@ -158,16 +178,18 @@ class Parser {
       }
       if (std::string("NXYZFPKR").find(w.letter) == std::string::npos)
         fail(w, fmt::format("unsupported word '{}'", w.text));
-      if (seen.count(w.letter)) fail(w, fmt::format("word '{}' appears twice in one block", w.letter));
+      if (seen.count(w.letter))
+        fail(w, fmt::format("word '{}' appears twice in one block", w.letter));
       seen[w.letter] = &w;
     }
     if (const Word* f = get(seen, 'F')) feed(*f);
 
     if (nurbs_) {
-      if (motion) fail(*motion_word, fmt::format("'{}' inside the G06.2 curve begun on line {}: "
-                                                 "expected {} more knot-only block(s) 'K..'",
-                                                 motion_word->text, nurbs_->line,
-                                                 nurbs_->order - nurbs_->closing_knots));
+      if (motion)
+        fail(*motion_word,
+             fmt::format("'{}' inside the G06.2 curve begun on line {}: "
+                         "expected {} more knot-only block(s) 'K..'",
+                         motion_word->text, nurbs_->line, nurbs_->order - nurbs_->closing_knots));
       nurbs_block(seen);
       return;
     }
@@ -220,7 +242,8 @@ class Parser {
     Eigen::Vector3d p = base;
     int i = 0;
     for (char a : {'X', 'Y', 'Z'}) {
-      if (const Word* w = get(seen, a)) p[i] = incremental_ ? base[i] + w->value * scale() : w->value * scale();
+      if (const Word* w = get(seen, a))
+        p[i] = incremental_ ? base[i] + w->value * scale() : w->value * scale();
       ++i;
     }
     return p;
@@ -251,7 +274,8 @@ class Parser {
     nurbs.line = line_;
     if (const Word* p = get(seen, 'P')) {
       if (p->value != std::floor(p->value) || p->value < 2 || p->value > 8)
-        fail(*p, fmt::format("order '{}' must be a whole number from 2 to 8 (P3 = quadratic)", p->text));
+        fail(*p, fmt::format("order '{}' must be a whole number from 2 to 8 (P3 = quadratic)",
+                             p->text));
       nurbs.order = static_cast<int>(p->value);
     }
     const Word* k = get(seen, 'K');
@@ -272,11 +296,13 @@ class Parser {
 
   void nurbs_block(const std::map<char, const Word*>& seen) {
     OpenNurbs& n = *nurbs_;
-    if (const Word* p = get(seen, 'P')) fail(*p, "order 'P' is only allowed in the first G06.2 block");
+    if (const Word* p = get(seen, 'P'))
+      fail(*p, "order 'P' is only allowed in the first G06.2 block");
     const Word* k = get(seen, 'K');
     const bool has_axes = get(seen, 'X') || get(seen, 'Y') || get(seen, 'Z');
     if (!k) {
-      if (has_axes) fail(line_, first_axis(seen)->column, "expected a knot 'K' in a G06.2 control-point block");
+      if (has_axes)
+        fail(line_, first_axis(seen)->column, "expected a knot 'K' in a G06.2 control-point block");
       if (const Word* r = get(seen, 'R')) fail(*r, "weight 'R' needs a control point");
       return;  // e.g. a block with only N or F
     }
@@ -301,7 +327,9 @@ class Parser {
     nurbs_.reset();
     // Knots are normalised to [0, 1], the parameter range the contract segments at du.
     const double k0 = n.knots.front(), k1 = n.knots.back();
-    if (!(k1 > k0)) fail(last, fmt::format("the knots of the G06.2 curve begun on line {} span no range", n.line));
+    if (!(k1 > k0))
+      fail(last,
+           fmt::format("the knots of the G06.2 curve begun on line {} span no range", n.line));
     for (auto& k : n.knots) k = (k - k0) / (k1 - k0);
     try {
       NurbsCurve curve(n.order - 1, n.points, n.weights, n.knots);
@@ -330,7 +358,9 @@ class Parser {
 
 }  // namespace
 
-Part parse_gcode(std::istream& in, const std::string& name) { return Parser(in, name).run(); }
+Part parse_gcode(std::istream& in, const std::string& name) {
+  return Parser(in, name).run();
+}
 
 Part parse_gcode_file(const std::string& path) {
   std::ifstream in(path);

@@ -91,8 +91,8 @@ Trace run_buffered_dda(const Program& program, std::int32_t feed, int taps) {
         dda.load(plan.blocks[next_block++]);
         continue;
       }
-      const auto k = static_cast<std::uint32_t>(
-          std::min<std::int64_t>(dda.remaining(), tick.r - at));
+      const auto k =
+          static_cast<std::uint32_t>(std::min<std::int64_t>(dda.remaining(), tick.r - at));
       dda.skip(k);
       at += k;
     }
@@ -117,7 +117,8 @@ Trace run_refword(const Program& program, std::int32_t feed) {
       const double done = std::min(s, l);
       Point r = q;
       if (done < l)
-        for (int i = 0; i < 3; ++i) r[i] = p[i] + static_cast<std::int32_t>(std::round(d[i] * done / l));
+        for (int i = 0; i < 3; ++i)
+          r[i] = p[i] + static_cast<std::int32_t>(std::round(d[i] * done / l));
       trace.samples.push_back({++t, r, feed});
       trace.position.push_back(static_cast<double>(m - 1) + done / l);
       if (done >= l) break;
@@ -167,7 +168,8 @@ Trace run_taylor(const Program& program, std::int32_t feed) {
       v = static_cast<std::int32_t>(std::round((end - prev_exact).norm()));
     }
     const Eigen::Vector3d exact = curve.point(u) * 1000.0;
-    trace.samples.push_back({t, {round_blu(exact.x()), round_blu(exact.y()), round_blu(exact.z())}, v});
+    trace.samples.push_back(
+        {t, {round_blu(exact.x()), round_blu(exact.y()), round_blu(exact.z())}, v});
     trace.position.push_back(curve_position(span, u, grid));
     prev_exact = exact;
     if (u >= curve.u_max()) break;

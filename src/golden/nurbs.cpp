@@ -12,8 +12,8 @@
 
 namespace bdda {
 
-NurbsCurve::NurbsCurve(int degree, std::vector<Eigen::Vector3d> points,
-                       std::vector<double> weights, std::vector<double> knots)
+NurbsCurve::NurbsCurve(int degree, std::vector<Eigen::Vector3d> points, std::vector<double> weights,
+                       std::vector<double> knots)
     : degree_(degree),
       points_(std::move(points)),
       weights_(std::move(weights)),
@@ -24,8 +24,8 @@ NurbsCurve::NurbsCurve(int degree, std::vector<Eigen::Vector3d> points,
     throw ValidationError(fmt::format("a degree-{} NURBS needs at least {} control points, got {}",
                                       degree_, p + 1, points_.size()));
   if (weights_.size() != points_.size())
-    throw ValidationError(fmt::format("{} weights given for {} control points", weights_.size(),
-                                      points_.size()));
+    throw ValidationError(
+        fmt::format("{} weights given for {} control points", weights_.size(), points_.size()));
   if (knots_.size() != points_.size() + p + 1)
     throw ValidationError(fmt::format(
         "knot vector has {} knots; {} control points of degree {} need points + degree + 1 = {}",
@@ -52,7 +52,7 @@ NurbsCurve::NurbsCurve(int degree, std::vector<Eigen::Vector3d> points,
 }
 
 NurbsCurve NurbsCurve::paper_case() {
-  std::vector<Eigen::Vector3d> pts = {{0, 0, 0},   {-150, -150, 0}, {-150, 150, 0}, {0, 0, 0},
+  std::vector<Eigen::Vector3d> pts = {{0, 0, 0},      {-150, -150, 0}, {-150, 150, 0}, {0, 0, 0},
                                       {150, -150, 0}, {150, 150, 0},   {0, 0, 0}};
   return NurbsCurve(2, std::move(pts), {1, 25, 25, 1, 25, 25, 1},
                     {0, 0, 0, 0.25, 0.5, 0.5, 0.75, 1, 1, 1});

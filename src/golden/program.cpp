@@ -14,8 +14,8 @@ struct Builder {
   Program& prog;
 
   void add_point(const Eigen::Vector3d& exact_um, const Eigen::Vector3d& mid_um, double chord_um) {
-    prog.points.push_back({round_blu(exact_um.x()), round_blu(exact_um.y()),
-                           round_blu(exact_um.z())});
+    prog.points.push_back(
+        {round_blu(exact_um.x()), round_blu(exact_um.y()), round_blu(exact_um.z())});
     prog.exact.push_back(exact_um);
     prog.exact_mid.push_back(mid_um);
     prog.segment_chord_um.push_back(chord_um);
@@ -52,8 +52,7 @@ Program segment_part(const Part& part, double du) {
     Eigen::Vector3d prev = curve.point(span.params[0]) * 1000.0;
     for (std::size_t m = 1; m < span.params.size(); ++m) {
       const Eigen::Vector3d cur = curve.point(span.params[m]) * 1000.0;
-      const Eigen::Vector3d mid =
-          curve.point(0.5 * (span.params[m - 1] + span.params[m])) * 1000.0;
+      const Eigen::Vector3d mid = curve.point(0.5 * (span.params[m - 1] + span.params[m])) * 1000.0;
       b.add_point(cur, mid, distance_to_line(mid, prev, cur));
       prev = cur;
     }

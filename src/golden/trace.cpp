@@ -64,8 +64,7 @@ Trace read_trace_csv(std::istream& in, const std::string& name) {
   int line = 0;
   if (!std::getline(in, text)) throw InputError(name, 1, 1, "empty file; expected 't,x,y,z,v'");
   ++line;
-  if (text != "t,x,y,z,v")
-    throw InputError(name, 1, 1, "expected the header 't,x,y,z,v'");
+  if (text != "t,x,y,z,v") throw InputError(name, 1, 1, "expected the header 't,x,y,z,v'");
   while (std::getline(in, text)) {
     ++line;
     std::size_t pos = 0;
@@ -77,7 +76,8 @@ Trace read_trace_csv(std::istream& in, const std::string& name) {
     s.v = parse_field<std::int32_t>(name, line, text, pos, "v", true);
     const std::int64_t expected = static_cast<std::int64_t>(trace.samples.size()) + 1;
     if (s.t != expected)
-      throw InputError(name, line, 1, fmt::format("tick {} out of order; expected {}", s.t, expected));
+      throw InputError(name, line, 1,
+                       fmt::format("tick {} out of order; expected {}", s.t, expected));
     trace.samples.push_back(s);
   }
   return trace;

@@ -37,13 +37,13 @@ bool render(const std::string& dir, const Plot& plot, std::string* why) {
     gp << "plot ";
     for (std::size_t i = 0; i < plot.series.size(); ++i) {
       const auto& s = plot.series[i];
-      gp << (i ? ", \\\n     " : "") << quote(s.data_file) << " using " << s.using_spec
-         << " with " << s.style << " title " << quote(s.title);
+      gp << (i ? ", \\\n     " : "") << quote(s.data_file) << " using " << s.using_spec << " with "
+         << s.style << " title " << quote(s.title);
     }
     gp << "\n";
   }
-  const std::string cmd =
-      fmt::format("cd {} && gnuplot {} > {}.log 2>&1", quote(dir), quote(base + ".gp"), quote(base));
+  const std::string cmd = fmt::format("cd {} && gnuplot {} > {}.log 2>&1", quote(dir),
+                                      quote(base + ".gp"), quote(base));
   const int rc = std::system(cmd.c_str());
   if (rc != 0) {
     if (why) *why = fmt::format("gnuplot failed on {} (see {}.log)", script, base);

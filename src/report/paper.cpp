@@ -27,7 +27,9 @@ namespace {
 const double kSteps[] = {2e-4, 4e-4, 6e-4};
 const Method kMethods[] = {Method::kBufferedDda, Method::kRefWord, Method::kTaylor};
 
-std::string du_tag(double du) { return fmt::format("{:.0f}e-4", du * 1e4); }
+std::string du_tag(double du) {
+  return fmt::format("{:.0f}e-4", du * 1e4);
+}
 
 struct Run {
   Trace trace;
@@ -55,9 +57,9 @@ void write_errors(const std::string& path, const Run& run, double dt_ms) {
   out << "# t_s chord_um speed_error_pct v\n";
   for (std::size_t i = 0; i < run.trace.samples.size(); ++i) {
     const double sp = run.errors.speed_pct[i];
-    out << fmt::format("{:.3f} {:.4f} {} {}\n", run.trace.samples[i].t * dt_ms / 1000.0,
-                       run.errors.chord_um[i], std::isnan(sp) ? std::string("NaN") : fmt::format("{:.4f}", sp),
-                       run.trace.samples[i].v);
+    out << fmt::format(
+        "{:.3f} {:.4f} {} {}\n", run.trace.samples[i].t * dt_ms / 1000.0, run.errors.chord_um[i],
+        std::isnan(sp) ? std::string("NaN") : fmt::format("{:.4f}", sp), run.trace.samples[i].v);
   }
 }
 
@@ -82,7 +84,9 @@ StepResult run_step(double du, std::int32_t feed, int taps) {
   return r;
 }
 
-std::string fmt_pos(const Point& p) { return fmt::format("({}, {})", p[0], p[1]); }
+std::string fmt_pos(const Point& p) {
+  return fmt::format("({}, {})", p[0], p[1]);
+}
 
 // The chord error's peak in each quadrant of the figure eight: "4.37 um at 5.388 s, ...".
 std::string quadrant_peaks(const Run& run, double dt_ms) {
@@ -98,7 +102,8 @@ std::string quadrant_peaks(const Run& run, double dt_ms) {
         tick = run.trace.samples[i].t;
       }
     }
-    out += fmt::format("{}{:.2f} um at {:.3f} s", out.empty() ? "" : ", ", best, tick * dt_ms / 1000.0);
+    out += fmt::format("{}{:.2f} um at {:.3f} s", out.empty() ? "" : ", ", best,
+                       tick * dt_ms / 1000.0);
   }
   return out;
 }
@@ -219,8 +224,8 @@ std::string reproduce_paper(const PaperOptions& o) {
                   s2.program.points.size()),
       "Counted as points (u += du in double, plus u = 1), as the contract says; identical.");
   row("Fig. 11", "max segment chord error, du = 4e-4", "almost 2 um at u = 0.5, (0, 0)",
-      fmt::format("{:.2f} um at u = {:.4f}, ({:.0f}, {:.0f}) um", s4.seg_chord_max, s4.seg_chord_max_u,
-                  s4.seg_chord_max_at.x(), s4.seg_chord_max_at.y()),
+      fmt::format("{:.2f} um at u = {:.4f}, ({:.0f}, {:.0f}) um", s4.seg_chord_max,
+                  s4.seg_chord_max_u, s4.seg_chord_max_at.x(), s4.seg_chord_max_at.y()),
       "Same place (the origin crossing, where segments are longest). The paper's value is read "
       "off a plot; an independent evaluation (reference cnc.md §0) also gives 1.64 um.");
   row("Fig. 12", "max segment chord error, du = 6e-4", "3.7 um",
@@ -228,10 +233,11 @@ std::string reproduce_paper(const PaperOptions& o) {
   row("Fig. 13", "max segment chord error, du = 2e-4", "below 1 um",
       fmt::format("{:.2f} um", s2.seg_chord_max), "Agrees.");
   row("Fig. 14", "reference-word speed error, du = 4e-4", "almost 100 %",
-      fmt::format("{:.1f} % .. {:+.2f} % (rms {:.1f} %)", rw4.speed_err_min_pct, rw4.speed_err_max_pct,
-                  rw4.speed_err_rms_pct),
+      fmt::format("{:.1f} % .. {:+.2f} % (rms {:.1f} %)", rw4.speed_err_min_pct,
+                  rw4.speed_err_max_pct, rw4.speed_err_rms_pct),
       "Agrees: the last tick of a segment only reaches its end.");
-  row("Sec. 2, 5", "reference-word job time, du = 4e-4 / 6e-4 / 2e-4", "longer than the programmed feed allows",
+  row("Sec. 2, 5", "reference-word job time, du = 4e-4 / 6e-4 / 2e-4",
+      "longer than the programmed feed allows",
       fmt::format("{:.3f} s / {:.3f} s / {:.3f} s (buffered DDA: {:.3f} s)", rw4.job_time_s,
                   s6.runs.at(Method::kRefWord).summary.job_time_s,
                   s2.runs.at(Method::kRefWord).summary.job_time_s, bd4.job_time_s),
@@ -241,8 +247,8 @@ std::string reproduce_paper(const PaperOptions& o) {
       "Agrees: a 0.4 mm step at the smallest radius of curvature (5.6 mm, at the lobe tips) "
       "alone gives 3.5 um; rounding R(t) to BLU adds up to ~0.7 um.");
   row("Fig. 16", "real-time Taylor speed error", "small",
-      fmt::format("{:+.2f} % .. {:+.2f} % (rms {:.3f} %)", ty4.speed_err_min_pct, ty4.speed_err_max_pct,
-                  ty4.speed_err_rms_pct),
+      fmt::format("{:+.2f} % .. {:+.2f} % (rms {:.3f} %)", ty4.speed_err_min_pct,
+                  ty4.speed_err_max_pct, ty4.speed_err_rms_pct),
       "Agrees (an independent check in reference cnc.md §0: +0.28 / -0.30 %).");
   row("Fig. 17", "buffered DDA chord error above the segments' 2 um", "from about 3.2 s of motion",
       fmt::format("first above 2 um at {:.3f} s; quadrant peaks {}",
@@ -251,31 +257,36 @@ std::string reproduce_paper(const PaperOptions& o) {
       "Differs in detail: ours passes 2 um briefly near the first origin crossing, where the "
       "segments themselves are 1.6 um off the curve; the big peaks are the four lobe tips "
       "(radius 5.6 mm), one of which is the paper's 3.2 s peak.");
-  row("Fig. 18", "buffered DDA max chord error and its position", "close to 4 um at X = 139 730, Y = 124 620 um",
+  row("Fig. 18", "buffered DDA max chord error and its position",
+      "close to 4 um at X = 139 730, Y = 124 620 um",
       fmt::format("{:.2f} um at {} um (tick {})", bd4.chord_max_um, fmt_pos(bd4.chord_max_position),
                   bd4.chord_max_tick),
       "Same lobe tip; the sampling chord of a 0.4 mm tick at radius 5.6 mm (3.5 um) plus the DDA's "
       "and BLU rounding's 1 BLU.");
   row("Fig. 19", "buffered DDA speed error, du = 4e-4", "maintained, like Fig. 16",
-      fmt::format("{:+.2f} % .. {:+.2f} % (rms {:.3f} %)", bd4.speed_err_min_pct, bd4.speed_err_max_pct,
-                  bd4.speed_err_rms_pct),
+      fmt::format("{:+.2f} % .. {:+.2f} % (rms {:.3f} %)", bd4.speed_err_min_pct,
+                  bd4.speed_err_max_pct, bd4.speed_err_rms_pct),
       "Agrees; measured at ticks with v = F (the ramps of the 16-tap filter are excluded).");
   row("Fig. 20", "buffered DDA chord error, du = 6e-4: max / mean", "about 4 um; mean increases",
       fmt::format("{:.2f} um at {} / {:.3f} um (du = 4e-4: {:.3f} um)", bd6.chord_max_um,
                   fmt_pos(bd6.chord_max_position), bd6.chord_mean_um, bd4.chord_mean_um),
       "The mean agrees. Our max is 0.9 um above the paper's reading and lies at the origin "
       "crossing, where the du = 6e-4 segments are already 3.6 um off the curve and the tick's "
-      "line adds the BLU rounding of both ends; at the lobe tips it is about 4 um as in the paper.");
+      "line adds the BLU rounding of both ends; at the lobe tips it is about 4 um as in the "
+      "paper.");
   row("Fig. 21", "buffered DDA speed error, du = 6e-4", "maintained",
-      fmt::format("{:+.2f} % .. {:+.2f} %", bd6.speed_err_min_pct, bd6.speed_err_max_pct), "Agrees.");
+      fmt::format("{:+.2f} % .. {:+.2f} %", bd6.speed_err_min_pct, bd6.speed_err_max_pct),
+      "Agrees.");
   row("Fig. 22", "buffered DDA chord error, du = 2e-4: max / mean", "mean less than at 4e-4",
       fmt::format("{:.2f} um / {:.3f} um", bd2.chord_max_um, bd2.chord_mean_um), "Agrees.");
   row("Fig. 23", "buffered DDA speed error, du = 2e-4", "maintained",
       fmt::format("{:+.2f} % .. {:+.2f} %", bd2.speed_err_min_pct, bd2.speed_err_max_pct),
       "Maintained, though wider than at 4e-4: each block's length is rounded to whole DDA "
       "steps (up to 0.5 / l), and the blocks are half as long.");
-  row("Contract §4", "buffered DDA trace, du = 4e-4: L, T, job time", "L = 1 264 104, T = 3 176 (6.352 s)",
-      fmt::format("L = {}, T = {} ({:.3f} s)", bd4.entries, bd4.ticks, bd4.job_time_s), "Identical.");
+  row("Contract §4", "buffered DDA trace, du = 4e-4: L, T, job time",
+      "L = 1 264 104, T = 3 176 (6.352 s)",
+      fmt::format("L = {}, T = {} ({:.3f} s)", bd4.entries, bd4.ticks, bd4.job_time_s),
+      "Identical.");
 
   std::ostringstream md;
   md << "# bdda: the paper reproduced\n\n"
@@ -286,16 +297,19 @@ std::string reproduce_paper(const PaperOptions& o) {
      << "## The paper's figures next to ours\n\n"
      << table.str() << "\n";
 
-  md << "## Every run\n\n| du | method | points | blocks | zero-length | L | ticks | job time (s) | "
+  md << "## Every run\n\n| du | method | points | blocks | zero-length | L | ticks | job time (s) "
+        "| "
         "chord max (um) | chord mean (um) | speed err min / max / rms (%) |\n"
      << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& s : steps)
     for (Method m : kMethods) {
       const Summary& u = s.runs.at(m).summary;
-      md << fmt::format("| {} | {} | {} | {} | {} | {} | {} | {:.3f} | {:.3f} | {:.3f} | {:+.2f} / {:+.2f} / {:.3f} |\n",
-                        du_tag(s.du), method_name(m), u.points, u.blocks, u.zero_length_blocks,
-                        u.entries, u.ticks, u.job_time_s, u.chord_max_um, u.chord_mean_um,
-                        u.speed_err_min_pct, u.speed_err_max_pct, u.speed_err_rms_pct);
+      md << fmt::format(
+          "| {} | {} | {} | {} | {} | {} | {} | {:.3f} | {:.3f} | {:.3f} | {:+.2f} / {:+.2f} / "
+          "{:.3f} |\n",
+          du_tag(s.du), method_name(m), u.points, u.blocks, u.zero_length_blocks, u.entries,
+          u.ticks, u.job_time_s, u.chord_max_um, u.chord_mean_um, u.speed_err_min_pct,
+          u.speed_err_max_pct, u.speed_err_rms_pct);
     }
   md << "\nChord error per tick (paper Fig. 8): the largest distance from the unrounded curve "
         "points (segment ends and segment midpoints) that lie between R(t-1) and R(t) to the line "
@@ -306,11 +320,11 @@ std::string reproduce_paper(const PaperOptions& o) {
   std::ostringstream golden_csv;
   write_trace_csv(golden_csv, s4.runs.at(Method::kBufferedDda).trace);
   md << "## Three implementations, one trace\n\n"
-     << fmt::format("Golden trace of the paper case (du = 4e-4): {} samples, sha256 `{}` "
-                    "(the contract's digest is "
-                    "`0b6302edd0577f262466a53f39fc89e1e73810df547aa676ca61287ce03ff2c8`).\n\n",
-                    s4.runs.at(Method::kBufferedDda).trace.samples.size(),
-                    sha256_hex(golden_csv.str()));
+     << fmt::format(
+            "Golden trace of the paper case (du = 4e-4): {} samples, sha256 `{}` "
+            "(the contract's digest is "
+            "`0b6302edd0577f262466a53f39fc89e1e73810df547aa676ca61287ce03ff2c8`).\n\n",
+            s4.runs.at(Method::kBufferedDda).trace.samples.size(), sha256_hex(golden_csv.str()));
   if (o.paths.empty()) {
     md << "No other implementation is built into this `bdda` yet.\n\n";
   } else {
@@ -371,27 +385,46 @@ std::string reproduce_paper(const PaperOptions& o) {
     auto out = open_out(dir + "/segment_chord_" + du_tag(s.du) + ".dat");
     const auto& us = s.program.curves.at(0).params;
     for (std::size_t m = 1; m < us.size(); ++m)
-      out << fmt::format("{:.6f} {:.5f}\n", 0.5 * (us[m - 1] + us[m]), s.program.segment_chord_um[m]);
+      out << fmt::format("{:.6f} {:.5f}\n", 0.5 * (us[m - 1] + us[m]),
+                         s.program.segment_chord_um[m]);
     for (Method m : kMethods)
-      write_errors(dir + "/errors_" + method_name(m) + "_" + du_tag(s.du) + ".dat", s.runs.at(m), o.dt_ms);
+      write_errors(dir + "/errors_" + method_name(m) + "_" + du_tag(s.du) + ".dat", s.runs.at(m),
+                   o.dt_ms);
   }
   md << "## Figures\n\n";
-  plot_or_note(dir, Plot{"fig10_contour.png", "Fig. 10: contour (du = 4e-4 segment ends)", "X (mm)", "Y (mm)",
-                          {{"contour.dat", "1:2", "segment ends", "lines"}}, "", true}, md);
-  const std::map<double, std::string> seg_fig = {{4e-4, "Fig. 11"}, {6e-4, "Fig. 12"}, {2e-4, "Fig. 13"}};
+  plot_or_note(dir,
+               Plot{"fig10_contour.png",
+                    "Fig. 10: contour (du = 4e-4 segment ends)",
+                    "X (mm)",
+                    "Y (mm)",
+                    {{"contour.dat", "1:2", "segment ends", "lines"}},
+                    "",
+                    true},
+               md);
+  const std::map<double, std::string> seg_fig = {
+      {4e-4, "Fig. 11"}, {6e-4, "Fig. 12"}, {2e-4, "Fig. 13"}};
   for (const auto& s : steps) {
     const std::string tag = du_tag(s.du);
-    plot_or_note(dir, Plot{"segment_chord_" + tag + ".png",
-                           seg_fig.at(s.du) + ": segment chord error, du = " + tag, "u",
-                           "chord error (um)", {{"segment_chord_" + tag + ".dat", "1:2", "segments", "lines"}}, "", false},
+    plot_or_note(dir,
+                 Plot{"segment_chord_" + tag + ".png",
+                      seg_fig.at(s.du) + ": segment chord error, du = " + tag,
+                      "u",
+                      "chord error (um)",
+                      {{"segment_chord_" + tag + ".dat", "1:2", "segments", "lines"}},
+                      "",
+                      false},
                  md);
   }
   const std::map<std::pair<Method, double>, std::string> chord_fig = {
-      {{Method::kTaylor, 4e-4}, "Fig. 15"}, {{Method::kBufferedDda, 4e-4}, "Fig. 17"},
-      {{Method::kBufferedDda, 6e-4}, "Fig. 20"}, {{Method::kBufferedDda, 2e-4}, "Fig. 22"}};
+      {{Method::kTaylor, 4e-4}, "Fig. 15"},
+      {{Method::kBufferedDda, 4e-4}, "Fig. 17"},
+      {{Method::kBufferedDda, 6e-4}, "Fig. 20"},
+      {{Method::kBufferedDda, 2e-4}, "Fig. 22"}};
   const std::map<std::pair<Method, double>, std::string> speed_fig = {
-      {{Method::kRefWord, 4e-4}, "Fig. 14"}, {{Method::kTaylor, 4e-4}, "Fig. 16"},
-      {{Method::kBufferedDda, 4e-4}, "Fig. 19"}, {{Method::kBufferedDda, 6e-4}, "Fig. 21"},
+      {{Method::kRefWord, 4e-4}, "Fig. 14"},
+      {{Method::kTaylor, 4e-4}, "Fig. 16"},
+      {{Method::kBufferedDda, 4e-4}, "Fig. 19"},
+      {{Method::kBufferedDda, 6e-4}, "Fig. 21"},
       {{Method::kBufferedDda, 2e-4}, "Fig. 23"}};
   for (Method m : kMethods)
     for (const auto& s : steps) {
@@ -401,13 +434,23 @@ std::string reproduce_paper(const PaperOptions& o) {
         auto it = figs.find({m, s.du});
         return it == figs.end() ? std::string(fallback) : it->second;
       };
-      plot_or_note(dir, Plot{"chord_" + name + "_" + tag + ".png",
-                             label(chord_fig, "Extra") + ": chord error, " + name + ", du = " + tag,
-                             "t (s)", "chord error (um)", {{data, "1:2", name, "lines"}}, "", false},
+      plot_or_note(dir,
+                   Plot{"chord_" + name + "_" + tag + ".png",
+                        label(chord_fig, "Extra") + ": chord error, " + name + ", du = " + tag,
+                        "t (s)",
+                        "chord error (um)",
+                        {{data, "1:2", name, "lines"}},
+                        "",
+                        false},
                    md);
-      plot_or_note(dir, Plot{"speed_" + name + "_" + tag + ".png",
-                             label(speed_fig, "Extra") + ": speed error, " + name + ", du = " + tag,
-                             "t (s)", "speed error (%)", {{data, "1:3", name, "lines"}}, "", false},
+      plot_or_note(dir,
+                   Plot{"speed_" + name + "_" + tag + ".png",
+                        label(speed_fig, "Extra") + ": speed error, " + name + ", du = " + tag,
+                        "t (s)",
+                        "speed error (%)",
+                        {{data, "1:3", name, "lines"}},
+                        "",
+                        false},
                    md);
     }
   write_zoom(dir, s4, feed, o.taps, md);

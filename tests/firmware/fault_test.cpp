@@ -31,8 +31,8 @@ Trace golden(const MotionProgram& p, std::size_t blocks) {
 // True when `trace` is a prefix of `expected`.
 ::testing::AssertionResult is_prefix(const std::vector<HostSample>& trace, const Trace& expected) {
   if (trace.size() > expected.samples.size())
-    return ::testing::AssertionFailure() << trace.size() << " samples, golden has "
-                                         << expected.samples.size();
+    return ::testing::AssertionFailure()
+           << trace.size() << " samples, golden has " << expected.samples.size();
   for (std::size_t i = 0; i < trace.size(); ++i) {
     const auto& e = expected.samples[i];
     const auto& s = trace[i];

@@ -9,7 +9,7 @@ using namespace bdda;
 TEST(Feed, BluPerTick) {
   EXPECT_EQ(feed_blu_per_tick(12000, 2), 400);  // contract: 12 m/min at 2 ms = 400
   EXPECT_EQ(feed_blu_per_tick(6000, 2), 200);
-  EXPECT_EQ(feed_blu_per_tick(100, 1), 2);      // 1.67 -> 2
+  EXPECT_EQ(feed_blu_per_tick(100, 1), 2);  // 1.67 -> 2
   EXPECT_THROW(feed_blu_per_tick(0, 2), ValidationError);
   EXPECT_THROW(feed_blu_per_tick(10, 1), ValidationError);  // 0.17 BLU/tick rounds to 0
   EXPECT_THROW(feed_blu_per_tick(1e7, 2), ValidationError);
@@ -23,8 +23,8 @@ TEST(Feed, TapsMustBeAPowerOfTwo) {
   EXPECT_THROW(taps_log2(512), ValidationError);
 }
 
-// Contract §4: the filter ends exactly on L (frac = 0, and S drains to 0 with no more motion), for many (F, N, L); v never
-// exceeds F; the ramp is linear.
+// Contract §4: the filter ends exactly on L (frac = 0, and S drains to 0 with no more motion), for
+// many (F, N, L); v never exceeds F; the ramp is linear.
 TEST(FeedFilter, EndsExactlyOnTotalForManyCases) {
   for (int feed : {1, 2, 3, 7, 100, 399, 400, 401, 1000})
     for (int taps : {1, 2, 4, 16, 64})

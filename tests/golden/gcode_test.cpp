@@ -23,7 +23,8 @@ std::string error_of(const std::string& text) {
   return "no error";
 }
 const char* kQuarter =
-    "G21 G90\nG01 X10 Y0 F6000\nG06.2 P3 K0 X10 Y0\nK0 X10 Y10 R0.70710678\nK0 X0 Y10\nK1\nK1\nK1\n";
+    "G21 G90\nG01 X10 Y0 F6000\nG06.2 P3 K0 X10 Y0\nK0 X10 Y10 R0.70710678\nK0 X0 "
+    "Y10\nK1\nK1\nK1\n";
 }  // namespace
 
 TEST(Gcode, PolylineWithModesAndComments) {
@@ -68,11 +69,13 @@ TEST(GcodeErrors, NameLineColumnAndCause) {
   EXPECT_EQ(error_of("G01 X\n"), "t.nc:1:6: error: expected a number after 'X'");
   EXPECT_EQ(error_of("G01 X1 S1000\n"), "t.nc:1:8: error: unsupported word 'S1000'");
   EXPECT_EQ(error_of("G01 X1 X2\n"), "t.nc:1:8: error: word 'X' appears twice in one block");
-  EXPECT_EQ(error_of("G00 G01 X1\n"), "t.nc:1:5: error: two motion codes in one block ('G00' and 'G01')");
+  EXPECT_EQ(error_of("G00 G01 X1\n"),
+            "t.nc:1:5: error: two motion codes in one block ('G00' and 'G01')");
   EXPECT_EQ(error_of("X1 Y1\n"),
             "t.nc:1:1: error: coordinates without a motion mode: expected G01 (or G00 before the "
             "first feed move)");
-  EXPECT_EQ(error_of("G01 X1 (open\n"), "t.nc:1:8: error: comment '(' is not closed with ')' on this line");
+  EXPECT_EQ(error_of("G01 X1 (open\n"),
+            "t.nc:1:8: error: comment '(' is not closed with ')' on this line");
   EXPECT_EQ(error_of("G01 X1 #\n"),
             "t.nc:1:8: error: unexpected character '#'; expected a word such as G01 or X1.5");
   EXPECT_EQ(error_of("M03\n"), "t.nc:1:1: error: unsupported M code 'M03'; supported: M02 M30");
@@ -91,7 +94,8 @@ TEST(GcodeErrors, RapidAfterMotionAndSecondFeed) {
 }
 
 TEST(GcodeErrors, NurbsBlocks) {
-  EXPECT_EQ(error_of("G06.2 P3 X0 Y0\n"), "t.nc:1:1: error: G06.2 needs a knot 'K' in its first block");
+  EXPECT_EQ(error_of("G06.2 P3 X0 Y0\n"),
+            "t.nc:1:1: error: G06.2 needs a knot 'K' in its first block");
   EXPECT_EQ(error_of("G06.2 P3 K0 X5 Y0\n"),
             "t.nc:1:13: error: the first control point (5000, 0, 0) um must be the current "
             "position (0, 0, 0) um");

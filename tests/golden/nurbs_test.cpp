@@ -66,7 +66,8 @@ TEST(Nurbs, CubicBezierMidpoint) {
   NurbsCurve c(3, {{0, 0, 0}, {1, 2, 0}, {3, 2, 1}, {4, 0, 0}}, {1, 1, 1, 1},
                {0, 0, 0, 0, 1, 1, 1, 1});
   const Eigen::Vector3d expect = (Eigen::Vector3d(0, 0, 0) + 3 * Eigen::Vector3d(1, 2, 0) +
-                                  3 * Eigen::Vector3d(3, 2, 1) + Eigen::Vector3d(4, 0, 0)) / 8;
+                                  3 * Eigen::Vector3d(3, 2, 1) + Eigen::Vector3d(4, 0, 0)) /
+                                 8;
   EXPECT_NEAR((c.point(0.5) - expect).norm(), 0, 1e-12);
   // C'(0) = 3 (P1 - P0), C''(0) = 6 (P2 - 2P1 + P0)
   const auto d = c.derivatives(0.0, 2);

@@ -28,10 +28,8 @@ std::string csv(const Trace& t) {
 }  // namespace
 
 TEST(Sha256, KnownVectors) {
-  EXPECT_EQ(sha256_hex("abc"),
-            "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
-  EXPECT_EQ(sha256_hex(""),
-            "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(sha256_hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
 }
 
 // Contract §3-§4, the paper case: L, T, the first and last samples and the trace digest.
@@ -44,8 +42,7 @@ TEST(BufferedDda, PaperCaseIsTheContractTrace) {
   EXPECT_EQ(t.samples[1], (Sample{2, {-53, -53, 0}, 50}));
   EXPECT_EQ(t.samples[2], (Sample{3, {-106, -106, 0}, 75}));
   EXPECT_EQ(t.samples.back(), (Sample{3176, {0, 0, 0}, 7}));
-  EXPECT_EQ(sha256_hex(csv(t)),
-            "0b6302edd0577f262466a53f39fc89e1e73810df547aa676ca61287ce03ff2c8");
+  EXPECT_EQ(sha256_hex(csv(t)), "0b6302edd0577f262466a53f39fc89e1e73810df547aa676ca61287ce03ff2c8");
 }
 
 // The fast generator equals selecting from the fully materialised ring buffer.
@@ -182,7 +179,8 @@ TEST(TraceCsv, ErrorsNameLineAndCause) {
   EXPECT_EQ(read_error("t,x,y,z,v\n1,2,3,4\n"), "bad.csv:2:8: error: expected ',' after field 'z'");
   EXPECT_EQ(read_error("t,x,y,z,v\n1,a,3,4,5\n"),
             "bad.csv:2:3: error: expected an integer for field 'x'");
-  EXPECT_EQ(read_error("t,x,y,z,v\n2,1,3,4,5\n"), "bad.csv:2:1: error: tick 2 out of order; expected 1");
+  EXPECT_EQ(read_error("t,x,y,z,v\n2,1,3,4,5\n"),
+            "bad.csv:2:1: error: tick 2 out of order; expected 1");
   EXPECT_EQ(read_error("t,x,y,z,v\n1,1,3,4,5 \n"),
             "bad.csv:2:10: error: expected the end of the line after field 'v'");
   EXPECT_EQ(read_error("t,x,y,z,v\n1,99999999999,3,4,5\n"),

@@ -28,8 +28,8 @@ struct Budget {
   std::size_t motion_ticks = 0;
   double block_mean = 0;
   std::uint32_t block_max = 0;
-  std::vector<LoopStats> loops;  // with steps > 0
-  double cycles_per_step = 0;    // over every step of the run
+  std::vector<LoopStats> loops;    // with steps > 0
+  double cycles_per_step = 0;      // over every step of the run
   double main_cycles_per_blu = 0;  // MAIN's work (blocks, loops, bookkeeping) per entry
   double share_main = 0, share_isr = 0, share_mailbox = 0, share_idle = 0;
   // Predicted maximum feed (BLU/tick): the cycle bound (cycles_per_tick - isr_max) / MAIN's
@@ -50,8 +50,8 @@ struct FluidModel {
   double isr_cycles = 115;
   double block_cycles = 160;
   double chunk_cycles = 30;
-  std::vector<std::uint32_t> lengths;      // l of each block
-  std::vector<double> step_cycles;         // per block: cycles per DDA step of its loop
+  std::vector<std::uint32_t> lengths;  // l of each block
+  std::vector<double> step_cycles;     // per block: cycles per DDA step of its loop
   std::int64_t ring_entries = 8192;
   int taps = 16;
 };

@@ -43,10 +43,10 @@ struct Segment {  // a stretch of one context inside one tick, in cycles from th
 };
 
 struct TickRecord {
-  std::uint64_t cycle = 0;        // timer interrupt entry, in the core's executed cycles
-  std::uint32_t isr_cycles = 0;   // entry + vector + ISR body
-  bool motion = false;            // the ISR produced a sample
-  std::int64_t buffered = 0;      // w - r at entry: entries MAIN is ahead of the selection
+  std::uint64_t cycle = 0;       // timer interrupt entry, in the core's executed cycles
+  std::uint32_t isr_cycles = 0;  // entry + vector + ISR body
+  bool motion = false;           // the ISR produced a sample
+  std::int64_t buffered = 0;     // w - r at entry: entries MAIN is ahead of the selection
 };
 
 struct LoopStats {

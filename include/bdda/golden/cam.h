@@ -23,6 +23,7 @@ std::int32_t round_blu(double um);
 std::vector<double> segment_chord_errors(const NurbsCurve& curve, const std::vector<double>& us);
 
 // Distance from point p to the line through a and b (to a itself when a == b).
-double distance_to_line(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b);
+double distance_to_line(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                        const Eigen::Vector3d& b);
 
 }  // namespace bdda

@@ -20,9 +20,9 @@ class FeedFilter {
   FeedFilter(std::int32_t feed, int taps);
 
   struct Tick {
-    std::int32_t v;     // commanded arc speed, BLU/tick
-    std::int64_t r;     // filtered position: the buffer entry to output
-    bool underrun;      // avail < F while MAIN has not finished
+    std::int32_t v;  // commanded arc speed, BLU/tick
+    std::int64_t r;  // filtered position: the buffer entry to output
+    bool underrun;   // avail < F while MAIN has not finished
   };
   // One ISR run. written = entries written so far (w), end_known = E, total = L (valid if E).
   Tick tick(std::int64_t written, bool end_known, std::int64_t total);

@@ -23,10 +23,10 @@ struct MotionParams {
 // What the buffered DDA needs, derived from a program: the host's blocks and the DDA's totals.
 struct BlockPlan {
   Point start;
-  std::vector<Point> blocks;               // after host splitting
-  std::vector<std::uint32_t> lengths;      // l of each block
-  std::vector<std::int64_t> segment_end;   // entry index N_m at the end of program segment m
-  std::int64_t total = 0;                  // L
+  std::vector<Point> blocks;              // after host splitting
+  std::vector<std::uint32_t> lengths;     // l of each block
+  std::vector<std::int64_t> segment_end;  // entry index N_m at the end of program segment m
+  std::int64_t total = 0;                 // L
   std::int64_t zero_length_blocks = 0;
 };
 BlockPlan plan_blocks(const Program& program);

@@ -37,8 +37,8 @@ struct Part {
 
 // A piece of the program made from a NURBS, for the Taylor baseline and the report.
 struct CurveSpan {
-  std::size_t first_point = 0;   // index in Program::points of the curve's start
-  std::vector<double> params;    // u of each of its points (points first_point .. + params.size()-1)
+  std::size_t first_point = 0;  // index in Program::points of the curve's start
+  std::vector<double> params;   // u of each of its points (points first_point .. + params.size()-1)
   const NurbsCurve* curve = nullptr;
 };
 
@@ -53,7 +53,7 @@ struct Program {
   std::vector<double> segment_chord_um;    // paper Fig. 7 error per segment (0 for G01), [0] unused
   std::vector<CurveSpan> curves;
   std::optional<double> feed_mm_min;
-  std::vector<NurbsCurve> owned_curves;    // storage behind CurveSpan::curve
+  std::vector<NurbsCurve> owned_curves;  // storage behind CurveSpan::curve
 
   std::size_t segments() const { return points.empty() ? 0 : points.size() - 1; }
 };

@@ -8,8 +8,8 @@
 namespace bdda::report {
 
 struct Series {
-  std::string data_file;  // relative to the plot directory
-  std::string using_spec; // gnuplot "using" clause, e.g. "1:2"
+  std::string data_file;   // relative to the plot directory
+  std::string using_spec;  // gnuplot "using" clause, e.g. "1:2"
   std::string title;
   std::string style = "lines";
 };
