@@ -14,6 +14,16 @@ verilate(bdda_rtl_model TRACE_FST
   SOURCES ${BDDA_RTL_SOURCES}
   VERILATOR_ARGS -Wall -O3 --x-assign unique --x-initial unique --timescale 1ns/1ns
                  -GCLOCKS_PER_TICK=0 -GRING_LOG2=13 -GMAX_TAPS_LOG2=8)
+# The board variant's top (sc_models/fpga/ wraps it), in the same library so that the program
+# has one copy of the Verilator runtime (board.md §D.2 pitfall 7).
+set(BDDA_BOARD_VDIR ${CMAKE_CURRENT_BINARY_DIR}/verilated_board)
+verilate(bdda_rtl_model TRACE_FST
+  PREFIX Vbdda_board_top
+  TOP_MODULE bdda_board_top
+  DIRECTORY ${BDDA_BOARD_VDIR}
+  SOURCES ${BDDA_BOARD_RTL_SOURCES}
+  INCLUDE_DIRS ${BDDA_RTL_INCLUDE_DIR}
+  VERILATOR_ARGS -Wall -O3 --x-assign unique --x-initial unique --timescale 1ns/1ns)
 set_target_properties(bdda_rtl_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_library(bdda_rtl STATIC ${CMAKE_CURRENT_SOURCE_DIR}/harness.cpp)

@@ -1,0 +1,164 @@
+// The verilated model first: verilated.h switches to SystemC time when it sees SystemC's
+// headers, and this model keeps its own (the wrapper counts clocks).
+#include "Vbdda_board_top.h"
+#include "verilated.h"
+// (the order above matters)
+#include "fpga/fpga_bdda.h"
+
+#include <string>
+
+#include "idt7024/dpram_access.h"
+#include "idt7024/idt7024.h"
+
+namespace bdda::sc {
+
+using namespace sc_core;
+
+struct FpgaBdda::Model {
+  VerilatedContext context;
+  Vbdda_board_top top{&context};
+};
+
+namespace {
+// The run-ahead never goes further than this past SystemC time, so that sc_start(limit) and
+// sc_stop() are seen even when no other process has an event pending.
+const sc_time kMaxRunAhead(1, SC_MS);
+constexpr unsigned kResetClocks = 4;
+}  // namespace
+
+sc_time FpgaBdda::edge_time(uint64_t n) const {
+  return sc_time::from_value(clock_.value() * n);
+}
+
+FpgaBdda::FpgaBdda(sc_module_name name, sc_time clock)
+    : sc_module(name),
+      socket("socket"),
+      timer_irq("timer_irq"),
+      int_r("int_r"),
+      clock_(clock),
+      model_(std::make_unique<Model>()) {
+  if (clock_ <= SC_ZERO_TIME) SC_REPORT_FATAL("bdda/fpga", "the FPGA clock period must be > 0");
+  SC_HAS_PROCESS(FpgaBdda);
+  SC_THREAD(run);
+}
+
+FpgaBdda::~FpgaBdda() {
+  model_->top.final();
+}
+
+uint16_t FpgaBdda::dp_status() const {
+  return static_cast<uint16_t>(model_->top.dp_status);
+}
+uint16_t FpgaBdda::dp_error() const {
+  return static_cast<uint16_t>(model_->top.dp_error);
+}
+uint8_t FpgaBdda::core_status() const {
+  return static_cast<uint8_t>(model_->top.core_status);
+}
+
+// One rising and one falling clock edge; the pins sampled at the rising edge are set before.
+void FpgaBdda::edge() {
+  auto& top = model_->top;
+  top.sram_busy_n = busy_left_ == 0;
+  top.clk = 1;
+  top.eval();
+  if (busy_left_ > 0) --busy_left_;
+  top.clk = 0;
+  top.eval();
+  ++cycles_;
+  ++evaluated_;
+}
+
+void FpgaBdda::sample_inputs() {
+  timer_in_ = timer_irq.read();
+  int_r_in_ = int_r.read();
+  model_->top.timer_n = !timer_in_;
+  model_->top.int_r_n = !int_r_in_;
+}
+
+// CE or SEM has just gone low at the edge cycles_: the access starts at that edge's time.
+void FpgaBdda::bus_cycle() {
+  auto& top = model_->top;
+  const sc_time start = edge_time(cycles_);
+  if (start > sc_core::sc_time_stamp()) wait(start - sc_core::sc_time_stamp());
+
+  const bool sem = !top.sram_sem_n;
+  const bool write = !top.sram_rw_n;
+  const unsigned addr = top.sram_addr;
+  // The chip's byte address of word w is 2w; the semaphore latches sit at 0x2000 + 2n.
+  const uint64_t byte_address = sem ? 2ull * (Idt7024::kSemaphoreWord + (addr & 7u)) : 2ull * addr;
+  const uint16_t out = top.sram_dq_out;
+  unsigned char data[2] = {static_cast<unsigned char>(out), static_cast<unsigned char>(out >> 8)};
+  tlm::tlm_generic_payload tx;
+  DpramAccess timing;
+  timing.hold = clock_ * static_cast<double>(kStrobeClocks);
+  timing.clock = clock_;
+  tx.set_command(write ? tlm::TLM_WRITE_COMMAND : tlm::TLM_READ_COMMAND);
+  tx.set_address(byte_address);
+  tx.set_data_ptr(data);
+  tx.set_data_length(2);
+  tx.set_streaming_width(2);
+  tx.set_byte_enable_ptr(nullptr);
+  tx.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+  tx.set_extension(&timing);
+  sc_time delay = SC_ZERO_TIME;
+  socket->b_transport(tx, delay);
+  tx.clear_extension(&timing);
+  if (!tx.is_response_ok())
+    SC_REPORT_ERROR("bdda/fpga", ("DPRAM access failed: " + tx.get_response_string()).c_str());
+  ++accesses_;
+  // BUSY held the access this long: the pin is asserted for as many clock edges.
+  const double busy_clocks = timing.busy_wait / clock_;
+  busy_left_ = static_cast<unsigned>(busy_clocks);
+  if (static_cast<double>(busy_left_) < busy_clocks) ++busy_left_;
+  if (busy_left_ > 0) ++busy_stalls_;
+  if (!write) top.sram_dq_in = static_cast<uint16_t>(data[0] | (data[1] << 8));
+}
+
+// The design has nothing to do until the timer pin or INT_R changes: sleep on them and skip the
+// clocks in between (its state does not change while the pins do not).
+void FpgaBdda::sleep_while_idle() {
+  const sc_time at = edge_time(cycles_);
+  if (at > sc_core::sc_time_stamp()) wait(at - sc_core::sc_time_stamp());
+  if (timer_irq.read() == timer_in_ && int_r.read() == int_r_in_)
+    wait(timer_irq.value_changed_event() | int_r.value_changed_event());
+  const auto now_clocks = static_cast<uint64_t>(sc_core::sc_time_stamp() / clock_);
+  if (now_clocks > cycles_) cycles_ = now_clocks;
+}
+
+void FpgaBdda::run() {
+  auto& top = model_->top;
+  top.rst = 1;
+  top.sram_dq_in = 0;
+  sample_inputs();
+  for (unsigned i = 0; i < kResetClocks; ++i) edge();
+  top.rst = 0;
+  bool ce_n = true, sem_n = true;
+  for (;;) {
+    // Catch SystemC up when the next edge lies beyond the next board event.
+    const sc_time next_edge = edge_time(cycles_ + 1);
+    const sc_time now = sc_core::sc_time_stamp();
+    if (next_edge > now + sc_time_to_pending_activity()) wait(next_edge - now);
+    sample_inputs();
+    sc_time horizon = sc_core::sc_time_stamp() + sc_time_to_pending_activity();
+    if (horizon > sc_core::sc_time_stamp() + kMaxRunAhead)
+      horizon = sc_core::sc_time_stamp() + kMaxRunAhead;
+    // The pins cannot change before the horizon: run the clocks up to it.
+    do {
+      edge();
+      const bool cycle_start = (ce_n && !top.sram_ce_n) || (sem_n && !top.sram_sem_n);
+      ce_n = top.sram_ce_n;
+      sem_n = top.sram_sem_n;
+      if (cycle_start) {
+        bus_cycle();
+        break;
+      }
+      if (top.idle) {
+        sleep_while_idle();
+        break;
+      }
+    } while (edge_time(cycles_ + 1) <= horizon);
+  }
+}
+
+}  // namespace bdda::sc

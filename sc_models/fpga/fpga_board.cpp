@@ -1,0 +1,49 @@
+#include "fpga/fpga_board.h"
+
+#include <chrono>
+
+namespace bdda::sc {
+
+using namespace sc_core;
+
+FpgaBoard::FpgaBoard(sc_module_name name, const FpgaBoardConfig& config,
+                     const MotionProgram& program)
+    : sc_module(name),
+      timer("timer", config.timer_period, config.timer_pulse),
+      dpram("dpram", config.dpram_access),
+      fpga("fpga", config.fpga_clock),
+      host("host", config.host, program) {
+  host.socket.bind(dpram.left);
+  host.int_l(dpram.int_l);
+  fpga.socket.bind(dpram.right);
+  fpga.int_r(dpram.int_r);
+  fpga.timer_irq(timer.irq);
+}
+
+FpgaBoardRun run_fpga_board(const FpgaBoardConfig& config, const MotionProgram& program,
+                            sc_time limit) {
+  // The kernel's notes ("simulation stopped by user") are not news here.
+  sc_report_handler::set_actions(SC_INFO, SC_DO_NOTHING);
+  FpgaBoard board("fpga_board", config, program);
+  const auto t0 = std::chrono::steady_clock::now();
+  sc_start(limit);
+  const auto t1 = std::chrono::steady_clock::now();
+
+  FpgaBoardRun r;
+  r.host = board.host.report();
+  r.samples = board.host.trace();
+  r.fpga_status = board.fpga.dp_status();
+  r.fpga_error = board.fpga.dp_error();
+  r.cycles = board.fpga.cycles();
+  r.evaluated_cycles = board.fpga.evaluated_cycles();
+  r.fpga_accesses = board.fpga.accesses();
+  r.fpga_busy_stalls = board.fpga.busy_stalls();
+  r.short_holds = board.dpram.stats(Idt7024::kRight).short_holds;
+  r.ordering_violations = board.dpram.ordering_violations();
+  r.timer_ticks = board.timer.expiries();
+  r.simulated_seconds = sc_time_stamp().to_seconds();
+  r.host_seconds = std::chrono::duration<double>(t1 - t0).count();
+  return r;
+}
+
+}  // namespace bdda::sc

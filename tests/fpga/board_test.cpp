@@ -1,0 +1,55 @@
+// Programs through host -> IDT7024 -> FPGA (verilated rtl/fpga/bdda_board_top.v) -> back equal
+// the golden model's trace sample by sample (contract §4), with the DPRAM protocol's end states.
+#include <gtest/gtest.h>
+
+#include "bdda/golden/gcode.h"
+#include "bdda/golden/program.h"
+#include "board_run_helpers.h"
+#include "dpram_protocol.h"
+
+namespace bdda::sc::test {
+namespace {
+
+void expect_golden_run(const Program& program, std::int32_t feed, int taps) {
+  const Trace golden = run_buffered_dda(program, feed, taps);
+  ASSERT_GT(golden.samples.size(), 0u);
+  const auto motion = motion_from(program, static_cast<std::uint16_t>(feed), taps);
+  const FpgaBoardRun r = run_fpga_board({}, motion, limit_for(golden.samples.size()));
+
+  EXPECT_EQ(r.host.stop, HostStop::done) << r.host.detail;
+  EXPECT_EQ(r.host.dsp_status, DP_ST_DONE);
+  EXPECT_EQ(r.host.dsp_error, DP_E_NONE);
+  EXPECT_EQ(r.host.underruns, 0);
+  EXPECT_EQ(r.host.dsp_ticks, golden.samples.size());
+  EXPECT_EQ(r.host.blocks_sent, motion.blocks.size());
+  EXPECT_EQ(first_divergence(golden, trace_from(r.samples)), "");
+  EXPECT_EQ(r.samples.size(), golden.samples.size());
+  // The SRAM controller's cycles cover the chip's access time, in time order.
+  EXPECT_EQ(r.short_holds, 0u);
+  EXPECT_EQ(r.ordering_violations, 0u);
+  // Per sample at least the slot (8 words), DP_SMP_RD, DP_SMP_WR, DP_TICKS and a notice.
+  EXPECT_GE(r.fpga_accesses, 13 * golden.samples.size());
+  // Clocks: 50 MHz over the simulated time; most of them skipped while the design is idle.
+  EXPECT_NEAR(static_cast<double>(r.cycles), r.simulated_seconds * 50e6, 50e6 * 1e-3);
+  EXPECT_LT(r.evaluated_cycles, r.cycles / 4);
+}
+
+TEST(FpgaBoard, MixedProgramEqualsGolden) {
+  const Part part = parse_gcode_file(BDDA_SOURCE_DIR "/examples/mixed.nc");
+  expect_golden_run(segment_part(part, 4e-4), feed_blu_per_tick(12000, 2), 16);
+}
+
+TEST(FpgaBoard, PaperCaseEqualsGolden) {
+  expect_golden_run(segment_part(paper_part(), 4e-4), feed_blu_per_tick(12000, 2), 16);
+}
+
+// The largest feed the ring admits for N = 16: F (N + 1) / 2 = 963 * 17 / 2 = 8185.5 <= 8191
+// (the engine's check), and the run is still free of underruns.
+TEST(FpgaBoard, FeedAtTheBudgetRunsLikeGolden) {
+  const Point start = {0, 0, 0};
+  const std::vector<Point> ends = {{20000, 0, 0}, {20000, 20000, 0}, {-5000, 3000, 700}};
+  expect_golden_run(points_program(start, ends), 963, 16);
+}
+
+}  // namespace
+}  // namespace bdda::sc::test
