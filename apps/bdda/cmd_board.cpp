@@ -18,6 +18,7 @@
 #include "bdda/golden/trace.h"
 #include "bdda_firmware_paths.h"
 #include "board/board_run.h"
+#include "board_fpga.h"
 #include "board_job.h"
 #include "command.h"
 #include "dpram_protocol.h"
@@ -39,6 +40,7 @@ struct BoardArgs {
   double clock_mhz = 40;
   std::string vcd;
   std::string firmware;
+  bool fpga = false;  // the FPGA variant (cmd_board_fpga.cpp) in the DSP's place
 };
 
 BoardJob paper_job(const bdda::Program& program, std::int32_t feed, int taps) {
@@ -70,7 +72,17 @@ bdda::cli::Command reg("board", [](CLI::App& app) {
   sub->add_option("--vcd", args->vcd, "VCD waves of the run (see waves/board.gtkw)");
   sub->add_option("--firmware", args->firmware,
                   "firmware image or .asm source (default: firmware/bdda.asm, built with bdda)");
-  sub->callback([args] {
+  sub->add_flag("--fpga", args->fpga,
+                "the FPGA board: rtl/fpga/bdda_board_top.v (verilated) in the DSP's place, "
+                "--clock-mhz is its clock (default 50)");
+  sub->callback([args, sub] {
+    if (args->fpga) {
+      if (!args->vcd.empty() || !args->firmware.empty())
+        throw bdda::ValidationError("--vcd and --firmware are for the DSP board, not --fpga");
+      bdda::cli::run_fpga_board_command(args->motion,
+                                        sub->count("--clock-mhz") ? args->clock_mhz : 50.0);
+      return;
+    }
     const auto job = bdda::cli::load_job(args->motion);
     const auto golden = bdda::run_buffered_dda(job.program, job.feed, job.taps);
     auto board = make_job(job.program, job.feed, job.taps, job.dt_ms, args->clock_mhz,

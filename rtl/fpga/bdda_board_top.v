@@ -118,6 +118,7 @@ module bdda_board_top #(
       .out_v          (out_v),
       .core_moving    (core_status[0]),
       .core_done      (core_status[1]),
+      .core_tick_overrun(core_status[5]),
       .entries_written(entries_written),
       .underruns      (underruns),
       .rejected_blocks(rejected_blocks),

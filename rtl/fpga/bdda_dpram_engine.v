@@ -18,15 +18,20 @@
 //             DP_E_COMMAND. Underruns of the core are mirrored into DP_UNDERRUNS (saturating) and
 //             DP_ERROR = DP_E_UNDERRUN while no fatal error was seen.
 // Like the firmware's IDLE, an empty block ring is polled again only after the next tick.
-// `idle`: nothing to do until the next tick or INT_R, and the core has been quiet for
-// 2^QUIET_LOG2 clocks (longer than any tick's ISR work or block set-up): a simulator may skip
-// clocks while it is high, the design does not change state until tick or int_r.
+// `idle`: nothing to do until the next tick or INT_R, and the core has been quiet (no entry
+// written, no block taken): for SHORT_QUIET clocks once this tick's sample has been taken (the
+// ISR is back waiting; the segment processor's longest silent stretch, a block's set-up, is about
+// 40 clocks), else for 2^QUIET_LOG2 clocks (longer than any tick's ISR work, F + 12 clocks, and
+// the history clear after reset, 2^MAX_TAPS_LOG2 clocks). Once a tick has been queued (core
+// status bit 5) always the long one. A simulator may skip clocks while idle is high: the design
+// does not change state until tick or int_r.
 `default_nettype none
 `include "bdda_dpram_protocol.vh"
 
 module bdda_dpram_engine #(
     parameter RING_LOG2  = 13,  // the core's ring buffer, B = 2^RING_LOG2 (feed budget)
-    parameter QUIET_LOG2 = 12
+    parameter QUIET_LOG2 = 12,
+    parameter SHORT_QUIET = 128
 ) (
     input  wire        clk,
     input  wire        rst,
@@ -61,6 +66,7 @@ module bdda_dpram_engine #(
     input  wire [15:0] out_v,
     input  wire        core_moving,
     input  wire        core_done,
+    input  wire        core_tick_overrun,
     input  wire [31:0] entries_written,
     input  wire [31:0] underruns,
     input  wire [31:0] rejected_blocks,
@@ -132,6 +138,7 @@ module bdda_dpram_engine #(
   reg [31:0] smp_t, smp_x, smp_y, smp_z;
   reg [15:0] smp_v;
   reg take_sample;
+  reg sampled_since_tick;  // the ISR has emitted this tick's sample
   reg [15:0] fatal_code, fatal_arg;
   reg [31:0] entries_seen;
   // Which block the core rejected: the segment processor checks a block two clocks after taking
@@ -179,7 +186,9 @@ module bdda_dpram_engine #(
 
   assign blk_valid = blk_full;
   assign out_ready = take_sample;
-  assign idle = quiet == QUIET_FULL;
+  localparam [QUIET_LOG2:0] QUIET_SHORT = SHORT_QUIET;
+  assign idle = quiet == QUIET_FULL ||
+      (sampled_since_tick && !core_tick_overrun && quiet >= QUIET_SHORT);
 
   // Starts one DPRAM access; the state machine continues in `next` once it has completed.
   task automatic access(input we, input sem, input [15:0] addr, input [15:0] data,
@@ -221,8 +230,10 @@ module bdda_dpram_engine #(
       reject_index <= handed_last_clock ? index_prev : index_cur;
     end
     if (tick) blk_wait_tick <= 1'b0;
+    if (tick) sampled_since_tick <= 1'b0;
+    else if (take_sample) sampled_since_tick <= 1'b1;
     entries_seen <= entries_written;
-    if (!waiting || tick || entries_written != entries_seen) quiet <= {(QUIET_LOG2 + 1) {1'b0}};
+    if (!waiting || tick || entries_written != entries_seen || (blk_valid && blk_ready)) quiet <= {(QUIET_LOG2 + 1) {1'b0}};
     else if (!idle) quiet <= quiet + 1'b1;
     if (rst) begin
       state            <= S_BOOT;
@@ -250,6 +261,7 @@ module bdda_dpram_engine #(
       dp_status        <= `DP_ST_BOOT;
       dp_error         <= `DP_E_NONE;
       quiet            <= {(QUIET_LOG2 + 1) {1'b0}};
+      sampled_since_tick <= 1'b0;
       req_we           <= 1'b0;
       req_sem          <= 1'b0;
       req_addr         <= 12'd0;

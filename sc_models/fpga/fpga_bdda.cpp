@@ -30,12 +30,13 @@ sc_time FpgaBdda::edge_time(uint64_t n) const {
   return sc_time::from_value(clock_.value() * n);
 }
 
-FpgaBdda::FpgaBdda(sc_module_name name, sc_time clock)
+FpgaBdda::FpgaBdda(sc_module_name name, sc_time clock, bool skip_idle)
     : sc_module(name),
       socket("socket"),
       timer_irq("timer_irq"),
       int_r("int_r"),
       clock_(clock),
+      skip_idle_(skip_idle),
       model_(std::make_unique<Model>()) {
   if (clock_ <= SC_ZERO_TIME) SC_REPORT_FATAL("bdda/fpga", "the FPGA clock period must be > 0");
   SC_HAS_PROCESS(FpgaBdda);
@@ -153,7 +154,7 @@ void FpgaBdda::run() {
         bus_cycle();
         break;
       }
-      if (top.idle) {
+      if (skip_idle_ && top.idle) {
         sleep_while_idle();
         break;
       }

@@ -35,7 +35,8 @@ class FpgaBdda : public sc_core::sc_module {
 
   // clock: the FPGA clock period (50 MHz: 20 ns); clock * kStrobeClocks must cover the DPRAM's
   // access time (checked against the chip's short-hold count by the tests).
-  FpgaBdda(sc_core::sc_module_name name, sc_core::sc_time clock);
+  // skip_idle = false evaluates every clock (for checking that skipping changes nothing).
+  FpgaBdda(sc_core::sc_module_name name, sc_core::sc_time clock, bool skip_idle = true);
   ~FpgaBdda() override;
 
   sc_core::sc_time clock() const { return clock_; }
@@ -58,6 +59,7 @@ class FpgaBdda : public sc_core::sc_module {
   sc_core::sc_time edge_time(uint64_t n) const;  // time of rising edge n
 
   sc_core::sc_time clock_;
+  bool skip_idle_;
   std::unique_ptr<Model> model_;
   uint64_t cycles_ = 0;
   uint64_t evaluated_ = 0;

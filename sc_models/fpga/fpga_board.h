@@ -25,6 +25,7 @@ struct FpgaBoardConfig {
   sc_core::sc_time timer_pulse{100, sc_core::SC_NS};  // 5 FPGA clocks
   sc_core::sc_time dpram_access{25, sc_core::SC_NS};  // IDT7024S25 / L25
   HostConfig host;
+  bool skip_idle = true;  // skip the FPGA's idle clocks (false: evaluate every one)
 };
 
 class FpgaBoard : public sc_core::sc_module {

@@ -17,3 +17,9 @@ target_compile_definitions(fpga_constants_tests PRIVATE
   BDDA_DPRAM_VH="${BDDA_RTL_INCLUDE_DIR}/bdda_dpram_protocol.vh")
 target_link_libraries(fpga_constants_tests PRIVATE GTest::gtest_main bdda_warnings)
 gtest_discover_tests(fpga_constants_tests PROPERTIES LABELS fpga)
+
+add_test(NAME fpga.cli
+         COMMAND ${CMAKE_COMMAND} -DBDDA=$<TARGET_FILE:bdda> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_board_fpga.cmake)
+set_tests_properties(fpga.cli PROPERTIES LABELS fpga)

@@ -10,11 +10,12 @@
 namespace bdda::sc::test {
 namespace {
 
-void expect_golden_run(const Program& program, std::int32_t feed, int taps) {
+FpgaBoardRun expect_golden_run(const Program& program, std::int32_t feed, int taps,
+                               const FpgaBoardConfig& config = {}) {
   const Trace golden = run_buffered_dda(program, feed, taps);
-  ASSERT_GT(golden.samples.size(), 0u);
+  EXPECT_GT(golden.samples.size(), 0u);
   const auto motion = motion_from(program, static_cast<std::uint16_t>(feed), taps);
-  const FpgaBoardRun r = run_fpga_board({}, motion, limit_for(golden.samples.size()));
+  const FpgaBoardRun r = run_fpga_board(config, motion, limit_for(golden.samples.size()));
 
   EXPECT_EQ(r.host.stop, HostStop::done) << r.host.detail;
   EXPECT_EQ(r.host.dsp_status, DP_ST_DONE);
@@ -31,12 +32,19 @@ void expect_golden_run(const Program& program, std::int32_t feed, int taps) {
   EXPECT_GE(r.fpga_accesses, 13 * golden.samples.size());
   // Clocks: 50 MHz over the simulated time; most of them skipped while the design is idle.
   EXPECT_NEAR(static_cast<double>(r.cycles), r.simulated_seconds * 50e6, 50e6 * 1e-3);
-  EXPECT_LT(r.evaluated_cycles, r.cycles / 4);
+  if (config.skip_idle)
+    EXPECT_LT(r.evaluated_cycles, r.cycles / 4);
+  else
+    EXPECT_EQ(r.evaluated_cycles, r.cycles);
+  return r;
 }
 
 TEST(FpgaBoard, MixedProgramEqualsGolden) {
   const Part part = parse_gcode_file(BDDA_SOURCE_DIR "/examples/mixed.nc");
-  expect_golden_run(segment_part(part, 4e-4), feed_blu_per_tick(12000, 2), 16);
+  const auto r = expect_golden_run(segment_part(part, 4e-4), feed_blu_per_tick(12000, 2), 16);
+  // The host polls the counters the FPGA writes: some accesses collide and BUSY stretches the
+  // controller's cycle (the trace above is unchanged by it).
+  EXPECT_GT(r.fpga_busy_stalls, 0u);
 }
 
 TEST(FpgaBoard, PaperCaseEqualsGolden) {
@@ -49,6 +57,15 @@ TEST(FpgaBoard, FeedAtTheBudgetRunsLikeGolden) {
   const Point start = {0, 0, 0};
   const std::vector<Point> ends = {{20000, 0, 0}, {20000, 20000, 0}, {-5000, 3000, 700}};
   expect_golden_run(points_program(start, ends), 963, 16);
+}
+
+// Skipping the idle clocks changes nothing: every clock evaluated gives the golden trace too.
+TEST(FpgaBoard, EveryClockEvaluatedEqualsGolden) {
+  const Point start = {0, 0, 0};
+  const std::vector<Point> ends = {{9000, 0, 0}, {9000, 7000, 0}, {-2000, 3000, 700}, {0, 0, 0}};
+  FpgaBoardConfig config;
+  config.skip_idle = false;
+  expect_golden_run(points_program(start, ends), 400, 16, config);
 }
 
 }  // namespace

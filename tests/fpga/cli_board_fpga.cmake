@@ -1,0 +1,42 @@
+# `bdda board --fpga` end to end: the paper case's trace file has the contract's sha256 (§4) and
+# the summary says it matches the golden model; examples/mixed.nc matches; options of the DSP
+# board are refused with an error.
+# Run as: cmake -DBDDA=<bdda> -DSOURCE_DIR=<repository> -DWORK=<scratch dir> -P cli_board_fpga.cmake
+file(MAKE_DIRECTORY ${WORK})
+
+execute_process(COMMAND ${BDDA} board --fpga --case paper --trace ${WORK}/paper.csv
+                        --summary ${WORK}/paper.json
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "bdda board --fpga --case paper failed (${rc}): ${err}")
+endif()
+file(SHA256 ${WORK}/paper.csv digest)
+if(NOT digest STREQUAL "0b6302edd0577f262466a53f39fc89e1e73810df547aa676ca61287ce03ff2c8")
+  message(FATAL_ERROR "paper trace sha256 ${digest}")
+endif()
+file(READ ${WORK}/paper.json summary)
+foreach(key match method ticks underruns dsp_status clock_mhz dpram_short_holds)
+  string(JSON value GET "${summary}" ${key})
+  set(json_${key} "${value}")
+endforeach()
+if(NOT json_match STREQUAL "ON" OR NOT json_method STREQUAL "board-fpga" OR
+   NOT json_ticks EQUAL 3176 OR NOT json_underruns EQUAL 0 OR NOT json_dsp_status STREQUAL "done"
+   OR NOT json_clock_mhz EQUAL 50 OR NOT json_dpram_short_holds EQUAL 0)
+  message(FATAL_ERROR "unexpected summary: ${summary}")
+endif()
+
+execute_process(COMMAND ${BDDA} board --fpga ${SOURCE_DIR}/examples/mixed.nc --clock-mhz 40
+                        --trace ${WORK}/mixed.csv --summary ${WORK}/mixed.json
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+file(READ ${WORK}/mixed.json summary)
+string(JSON match GET "${summary}" match)
+if(NOT rc EQUAL 0 OR NOT match STREQUAL "ON")
+  message(FATAL_ERROR "bdda board --fpga mixed.nc (${rc}): ${err} ${summary}")
+endif()
+
+execute_process(COMMAND ${BDDA} board --fpga --case paper --vcd ${WORK}/x.vcd
+                        --trace ${WORK}/bad.csv
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "bdda: error: --vcd and --firmware are for the DSP board")
+  message(FATAL_ERROR "bdda board --fpga --vcd should fail (${rc}): ${err}")
+endif()
