@@ -187,8 +187,10 @@ module bdda_dpram_engine #(
   assign blk_valid = blk_full;
   assign out_ready = take_sample;
   localparam [QUIET_LOG2:0] QUIET_SHORT = SHORT_QUIET;
-  assign idle = quiet == QUIET_FULL ||
-      (sampled_since_tick && !core_tick_overrun && quiet >= QUIET_SHORT);
+  // `waiting` and the activity terms are this clock's, quiet counts the clocks before it.
+  wire quiet_now = waiting && !tick && entries_written == entries_seen && !(blk_valid && blk_ready);
+  assign idle = quiet_now && (quiet == QUIET_FULL ||
+      (sampled_since_tick && !core_tick_overrun && quiet >= QUIET_SHORT));
 
   // Starts one DPRAM access; the state machine continues in `next` once it has completed.
   task automatic access(input we, input sem, input [15:0] addr, input [15:0] data,
@@ -233,8 +235,8 @@ module bdda_dpram_engine #(
     if (tick) sampled_since_tick <= 1'b0;
     else if (take_sample) sampled_since_tick <= 1'b1;
     entries_seen <= entries_written;
-    if (!waiting || tick || entries_written != entries_seen || (blk_valid && blk_ready)) quiet <= {(QUIET_LOG2 + 1) {1'b0}};
-    else if (!idle) quiet <= quiet + 1'b1;
+    if (!quiet_now) quiet <= {(QUIET_LOG2 + 1) {1'b0}};
+    else if (quiet != QUIET_FULL) quiet <= quiet + 1'b1;
     if (rst) begin
       state            <= S_BOOT;
       ret              <= S_BOOT;

@@ -108,12 +108,18 @@ void FpgaBdda::bus_cycle() {
   if (!tx.is_response_ok())
     SC_REPORT_ERROR("bdda/fpga", ("DPRAM access failed: " + tx.get_response_string()).c_str());
   ++accesses_;
+  // FNV-1a over (start clock, address, direction, data) of every bus cycle.
+  const uint16_t value = static_cast<uint16_t>(data[0] | (data[1] << 8));
+  for (const uint64_t v : {cycles_, byte_address, uint64_t{write}, uint64_t{value}}) {
+    bus_digest_ ^= v;
+    bus_digest_ *= 1099511628211ull;
+  }
   // BUSY held the access this long: the pin is asserted for as many clock edges.
   const double busy_clocks = timing.busy_wait / clock_;
   busy_left_ = static_cast<unsigned>(busy_clocks);
   if (static_cast<double>(busy_left_) < busy_clocks) ++busy_left_;
   if (busy_left_ > 0) ++busy_stalls_;
-  if (!write) top.sram_dq_in = static_cast<uint16_t>(data[0] | (data[1] << 8));
+  if (!write) top.sram_dq_in = value;
 }
 
 // The design has nothing to do until the timer pin or INT_R changes: sleep on them and skip the

@@ -44,9 +44,12 @@ class FpgaBdda : public sc_core::sc_module {
   uint64_t evaluated_cycles() const { return evaluated_; }  // clocks the model was evaluated
   uint64_t accesses() const { return accesses_; }           // DPRAM bus cycles
   uint64_t busy_stalls() const { return busy_stalls_; }     // of them stretched by BUSY
-  uint16_t dp_status() const;                               // the engine's DP_STATUS
-  uint16_t dp_error() const;                                // the engine's DP_ERROR
-  uint8_t core_status() const;                              // bdda_top's status word
+  // A digest of every bus cycle (start clock, address, direction, data): equal digests, equal
+  // pin activity on the DPRAM port.
+  uint64_t bus_digest() const { return bus_digest_; }
+  uint16_t dp_status() const;   // the engine's DP_STATUS
+  uint16_t dp_error() const;    // the engine's DP_ERROR
+  uint8_t core_status() const;  // bdda_top's status word
 
  private:
   struct Model;
@@ -65,6 +68,7 @@ class FpgaBdda : public sc_core::sc_module {
   uint64_t evaluated_ = 0;
   uint64_t accesses_ = 0;
   uint64_t busy_stalls_ = 0;
+  uint64_t bus_digest_ = 14695981039346656037ull;
   unsigned busy_left_ = 0;  // clocks the BUSY pin stays asserted
   bool timer_in_ = false;   // pin values the model was last given
   bool int_r_in_ = false;

@@ -38,6 +38,7 @@ FpgaBoardRun run_fpga_board(const FpgaBoardConfig& config, const MotionProgram& 
   r.evaluated_cycles = board.fpga.evaluated_cycles();
   r.fpga_accesses = board.fpga.accesses();
   r.fpga_busy_stalls = board.fpga.busy_stalls();
+  r.fpga_bus_digest = board.fpga.bus_digest();
   r.short_holds = board.dpram.stats(Idt7024::kRight).short_holds;
   r.ordering_violations = board.dpram.ordering_violations();
   r.timer_ticks = board.timer.expiries();

@@ -48,6 +48,7 @@ struct FpgaBoardRun {
   uint64_t evaluated_cycles = 0;  // of them evaluated
   uint64_t fpga_accesses = 0;     // DPRAM bus cycles of the FPGA
   uint64_t fpga_busy_stalls = 0;  // of them stretched by BUSY
+  uint64_t fpga_bus_digest = 0;   // FpgaBdda::bus_digest()
   uint64_t short_holds = 0;       // right-port accesses shorter than the chip's access time (0)
   uint64_t ordering_violations = 0;
   uint64_t timer_ticks = 0;

@@ -1,5 +1,11 @@
 // Programs through host -> IDT7024 -> FPGA (verilated rtl/fpga/bdda_board_top.v) -> back equal
 // the golden model's trace sample by sample (contract §4), with the DPRAM protocol's end states.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+
 #include <gtest/gtest.h>
 
 #include "bdda/golden/gcode.h"
@@ -59,13 +65,39 @@ TEST(FpgaBoard, FeedAtTheBudgetRunsLikeGolden) {
   expect_golden_run(points_program(start, ends), 963, 16);
 }
 
-// Skipping the idle clocks changes nothing: every clock evaluated gives the golden trace too.
-TEST(FpgaBoard, EveryClockEvaluatedEqualsGolden) {
+// Skipping the idle clocks changes nothing: with every clock evaluated the run gives the golden
+// trace too, and the DPRAM port sees the same bus cycles at the same clocks (the skipping run is
+// made in a child process: one SystemC elaboration per process).
+TEST(FpgaBoard, SkippingIdleClocksChangesNoBusCycle) {
   const Point start = {0, 0, 0};
   const std::vector<Point> ends = {{9000, 0, 0}, {9000, 7000, 0}, {-2000, 3000, 700}, {0, 0, 0}};
+  const Program program = points_program(start, ends);
+  int pipe_fds[2];
+  ASSERT_EQ(pipe(pipe_fds), 0);
+  std::fflush(nullptr);
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const auto motion = motion_from(program, 400, 16);
+    const FpgaBoardRun r = run_fpga_board({}, motion, limit_for(200));
+    const std::uint64_t out[3] = {r.fpga_bus_digest, r.fpga_accesses, r.evaluated_cycles};
+    const bool ok = write(pipe_fds[1], out, sizeof out) == static_cast<ssize_t>(sizeof out);
+    std::_Exit(ok ? 0 : 1);
+  }
+  close(pipe_fds[1]);
+  std::uint64_t skipping[3] = {0, 0, 0};
+  const bool got =
+      read(pipe_fds[0], skipping, sizeof skipping) == static_cast<ssize_t>(sizeof skipping);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(got && WIFEXITED(status) && WEXITSTATUS(status) == 0);
+
   FpgaBoardConfig config;
   config.skip_idle = false;
-  expect_golden_run(points_program(start, ends), 400, 16, config);
+  const FpgaBoardRun r = expect_golden_run(program, 400, 16, config);
+  EXPECT_EQ(r.fpga_accesses, skipping[1]);
+  EXPECT_EQ(r.fpga_bus_digest, skipping[0]);
+  EXPECT_LT(skipping[2], r.evaluated_cycles / 4);
 }
 
 }  // namespace
