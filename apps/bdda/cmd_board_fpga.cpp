@@ -41,15 +41,22 @@ std::string verdict(const bdda::sc::FpgaBoardRun& r) {
 void run_fpga_board_command(const MotionOptions& motion, double clock_mhz) {
   if (!(clock_mhz > 0 && clock_mhz <= 1000))
     throw ValidationError("--clock-mhz must be in (0, 1000], got " + std::to_string(clock_mhz));
+  bdda::sc::FpgaBoardConfig config;
+  // sc_time has 1 ps resolution: the clock period is rounded to whole picoseconds.
+  config.fpga_clock = sc_core::sc_time(std::round(1e6 / clock_mhz), sc_core::SC_PS);
+  if (config.fpga_clock * static_cast<double>(bdda::sc::FpgaBdda::kStrobeClocks) <
+      config.dpram_access)
+    throw ValidationError("--clock-mhz " + std::to_string(clock_mhz) +
+                          ": the SRAM controller's strobe of " +
+                          std::to_string(bdda::sc::FpgaBdda::kStrobeClocks) +
+                          " clocks would be shorter than the IDT7024's access time of " +
+                          config.dpram_access.to_string());
   const Job job = load_job(motion);
   if (job.feed < 1 || job.feed > DP_FEED_MAX)
     throw ValidationError("F = " + std::to_string(job.feed) + " BLU/tick is outside 1.." +
                           std::to_string(DP_FEED_MAX) + ", the protocol's limit");
   const Trace golden = run_buffered_dda(job.program, job.feed, job.taps);
 
-  bdda::sc::FpgaBoardConfig config;
-  // sc_time has 1 ps resolution: the clock period is rounded to whole picoseconds.
-  config.fpga_clock = sc_core::sc_time(std::round(1e6 / clock_mhz), sc_core::SC_PS);
   config.timer_period = sc_core::sc_time(std::round(job.dt_ms * 1e9), sc_core::SC_PS);
   const BlockPlan plan = plan_blocks(job.program);
   bdda::sc::MotionProgram program;

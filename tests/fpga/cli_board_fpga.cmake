@@ -1,6 +1,6 @@
 # `bdda board --fpga` end to end: the paper case's trace file has the contract's sha256 (§4) and
 # the summary says it matches the golden model; examples/mixed.nc matches; options of the DSP
-# board are refused with an error.
+# board and a clock too fast for the DPRAM are refused with an error.
 # Run as: cmake -DBDDA=<bdda> -DSOURCE_DIR=<repository> -DWORK=<scratch dir> -P cli_board_fpga.cmake
 file(MAKE_DIRECTORY ${WORK})
 
@@ -39,4 +39,10 @@ execute_process(COMMAND ${BDDA} board --fpga --case paper --vcd ${WORK}/x.vcd
                 RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(rc EQUAL 0 OR NOT err MATCHES "bdda: error: --vcd and --firmware are for the DSP board")
   message(FATAL_ERROR "bdda board --fpga --vcd should fail (${rc}): ${err}")
+endif()
+
+execute_process(COMMAND ${BDDA} board --fpga --case paper --clock-mhz 100 --trace ${WORK}/bad.csv
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "bdda: error: --clock-mhz .*shorter than the IDT7024's access time")
+  message(FATAL_ERROR "bdda board --fpga --clock-mhz 100 should fail (${rc}): ${err}")
 endif()
