@@ -41,6 +41,7 @@ struct BoardArgs {
   std::string vcd;
   std::string firmware;
   bool fpga = false;  // the FPGA variant (cmd_board_fpga.cpp) in the DSP's place
+  std::string fst;    // its FST waves
 };
 
 BoardJob paper_job(const bdda::Program& program, std::int32_t feed, int taps) {
@@ -75,14 +76,17 @@ bdda::cli::Command reg("board", [](CLI::App& app) {
   sub->add_flag("--fpga", args->fpga,
                 "the FPGA board: rtl/fpga/bdda_board_top.v (verilated) in the DSP's place, "
                 "--clock-mhz is its clock (default 50)");
+  sub->add_option("--fst", args->fst, "with --fpga: FST waves (see waves/fpga_board.gtkw)");
   sub->callback([args, sub] {
     if (args->fpga) {
       if (!args->vcd.empty() || !args->firmware.empty())
         throw bdda::ValidationError("--vcd and --firmware are for the DSP board, not --fpga");
-      bdda::cli::run_fpga_board_command(args->motion,
-                                        sub->count("--clock-mhz") ? args->clock_mhz : 50.0);
+      bdda::cli::run_fpga_board_command(
+          args->motion, sub->count("--clock-mhz") ? args->clock_mhz : 50.0, args->fst);
       return;
     }
+    if (!args->fst.empty())
+      throw bdda::ValidationError("--fst is for --fpga (the DSP board: --vcd)");
     const auto job = bdda::cli::load_job(args->motion);
     const auto golden = bdda::run_buffered_dda(job.program, job.feed, job.taps);
     auto board = make_job(job.program, job.feed, job.taps, job.dt_ms, args->clock_mhz,

@@ -38,7 +38,7 @@ std::string verdict(const bdda::sc::FpgaBoardRun& r) {
 
 }  // namespace
 
-void run_fpga_board_command(const MotionOptions& motion, double clock_mhz) {
+void run_fpga_board_command(const MotionOptions& motion, double clock_mhz, const std::string& fst) {
   if (!(clock_mhz > 0 && clock_mhz <= 1000))
     throw ValidationError("--clock-mhz must be in (0, 1000], got " + std::to_string(clock_mhz));
   bdda::sc::FpgaBoardConfig config;
@@ -57,6 +57,7 @@ void run_fpga_board_command(const MotionOptions& motion, double clock_mhz) {
                           std::to_string(DP_FEED_MAX) + ", the protocol's limit");
   const Trace golden = run_buffered_dda(job.program, job.feed, job.taps);
 
+  config.fst_file = fst;
   config.timer_period = sc_core::sc_time(std::round(job.dt_ms * 1e9), sc_core::SC_PS);
   const BlockPlan plan = plan_blocks(job.program);
   bdda::sc::MotionProgram program;

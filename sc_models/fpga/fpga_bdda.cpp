@@ -2,6 +2,7 @@
 // headers, and this model keeps its own (the wrapper counts clocks).
 #include "Vbdda_board_top.h"
 #include "verilated.h"
+#include "verilated_fst_c.h"
 // (the order above matters)
 #include "fpga/fpga_bdda.h"
 
@@ -15,8 +16,11 @@ namespace bdda::sc {
 using namespace sc_core;
 
 struct FpgaBdda::Model {
+  explicit Model(bool tracing) { context.traceEverOn(tracing); }
   VerilatedContext context;
   Vbdda_board_top top{&context};
+  std::unique_ptr<VerilatedFstC> fst;
+  uint64_t half_period_ns = 0;  // FST time unit: 1 ns (--timescale 1ns/1ns)
 };
 
 namespace {
@@ -30,21 +34,30 @@ sc_time FpgaBdda::edge_time(uint64_t n) const {
   return sc_time::from_value(clock_.value() * n);
 }
 
-FpgaBdda::FpgaBdda(sc_module_name name, sc_time clock, bool skip_idle)
+FpgaBdda::FpgaBdda(sc_module_name name, sc_time clock, bool skip_idle, const std::string& fst_path)
     : sc_module(name),
       socket("socket"),
       timer_irq("timer_irq"),
       int_r("int_r"),
       clock_(clock),
       skip_idle_(skip_idle),
-      model_(std::make_unique<Model>()) {
+      model_(std::make_unique<Model>(!fst_path.empty())) {
   if (clock_ <= SC_ZERO_TIME) SC_REPORT_FATAL("bdda/fpga", "the FPGA clock period must be > 0");
+  if (!fst_path.empty()) {
+    model_->fst = std::make_unique<VerilatedFstC>();
+    model_->top.trace(model_->fst.get(), 99);
+    model_->fst->open(fst_path.c_str());
+    if (!model_->fst->isOpen())
+      SC_REPORT_FATAL("bdda/fpga", ("cannot open " + fst_path + " for writing").c_str());
+    model_->half_period_ns = static_cast<uint64_t>(clock_.to_seconds() * 0.5e9 + 0.5);
+  }
   SC_HAS_PROCESS(FpgaBdda);
   SC_THREAD(run);
 }
 
 FpgaBdda::~FpgaBdda() {
   model_->top.final();
+  if (model_->fst) model_->fst->close();
 }
 
 uint16_t FpgaBdda::dp_status() const {
@@ -63,9 +76,11 @@ void FpgaBdda::edge() {
   top.sram_busy_n = busy_left_ == 0;
   top.clk = 1;
   top.eval();
+  if (model_->fst) model_->fst->dump((2 * cycles_ + 2) * model_->half_period_ns);
   if (busy_left_ > 0) --busy_left_;
   top.clk = 0;
   top.eval();
+  if (model_->fst) model_->fst->dump((2 * cycles_ + 3) * model_->half_period_ns);
   ++cycles_;
   ++evaluated_;
 }

@@ -17,6 +17,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 
 #include <tlm_utils/simple_initiator_socket.h>
 #include <systemc>
@@ -36,7 +37,10 @@ class FpgaBdda : public sc_core::sc_module {
   // clock: the FPGA clock period (50 MHz: 20 ns); clock * kStrobeClocks must cover the DPRAM's
   // access time (checked against the chip's short-hold count by the tests).
   // skip_idle = false evaluates every clock (for checking that skipping changes nothing).
-  FpgaBdda(sc_core::sc_module_name name, sc_core::sc_time clock, bool skip_idle = true);
+  // fst_path: FST waves of every signal of the design (empty: none); the clocks skipped while
+  // idle hold their values. Open with `gtkwave FILE waves/fpga_board.gtkw`.
+  FpgaBdda(sc_core::sc_module_name name, sc_core::sc_time clock, bool skip_idle = true,
+           const std::string& fst_path = "");
   ~FpgaBdda() override;
 
   sc_core::sc_time clock() const { return clock_; }

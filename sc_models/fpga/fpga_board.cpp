@@ -11,7 +11,7 @@ FpgaBoard::FpgaBoard(sc_module_name name, const FpgaBoardConfig& config,
     : sc_module(name),
       timer("timer", config.timer_period, config.timer_pulse),
       dpram("dpram", config.dpram_access),
-      fpga("fpga", config.fpga_clock, config.skip_idle),
+      fpga("fpga", config.fpga_clock, config.skip_idle, config.fst_file),
       host("host", config.host, program) {
   host.socket.bind(dpram.left);
   host.int_l(dpram.int_l);

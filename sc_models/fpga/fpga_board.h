@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <systemc>
@@ -26,6 +27,7 @@ struct FpgaBoardConfig {
   sc_core::sc_time dpram_access{25, sc_core::SC_NS};  // IDT7024S25 / L25
   HostConfig host;
   bool skip_idle = true;  // skip the FPGA's idle clocks (false: evaluate every one)
+  std::string fst_file;   // FST waves of the FPGA (empty: none)
 };
 
 class FpgaBoard : public sc_core::sc_module {

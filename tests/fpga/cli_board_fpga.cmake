@@ -1,5 +1,6 @@
 # `bdda board --fpga` end to end: the paper case's trace file has the contract's sha256 (§4) and
-# the summary says it matches the golden model; examples/mixed.nc matches; options of the DSP
+# the summary says it matches the golden model; examples/mixed.nc matches and writes FST waves;
+# options of the DSP
 # board and a clock too fast for the DPRAM are refused with an error.
 # Run as: cmake -DBDDA=<bdda> -DSOURCE_DIR=<repository> -DWORK=<scratch dir> -P cli_board_fpga.cmake
 file(MAKE_DIRECTORY ${WORK})
@@ -26,12 +27,14 @@ if(NOT json_match STREQUAL "ON" OR NOT json_method STREQUAL "board-fpga" OR
 endif()
 
 execute_process(COMMAND ${BDDA} board --fpga ${SOURCE_DIR}/examples/mixed.nc --clock-mhz 40
-                        --trace ${WORK}/mixed.csv --summary ${WORK}/mixed.json
+                        --fst ${WORK}/mixed.fst --trace ${WORK}/mixed.csv
+                        --summary ${WORK}/mixed.json
                 RESULT_VARIABLE rc ERROR_VARIABLE err)
 file(READ ${WORK}/mixed.json summary)
 string(JSON match GET "${summary}" match)
-if(NOT rc EQUAL 0 OR NOT match STREQUAL "ON")
-  message(FATAL_ERROR "bdda board --fpga mixed.nc (${rc}): ${err} ${summary}")
+file(SIZE ${WORK}/mixed.fst fst_size)
+if(NOT rc EQUAL 0 OR NOT match STREQUAL "ON" OR fst_size LESS 100000)
+  message(FATAL_ERROR "bdda board --fpga mixed.nc --fst (${rc}, ${fst_size} bytes): ${err} ${summary}")
 endif()
 
 execute_process(COMMAND ${BDDA} board --fpga --case paper --vcd ${WORK}/x.vcd
