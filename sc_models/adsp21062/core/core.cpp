@@ -7,26 +7,10 @@
 #include <cstdio>
 
 #include "adsp21062/core/compute.h"
+#include "adsp21062/core/core_hot.h"
 #include "adsp21062/core/timing.h"
 
 namespace bdda::sharc::iss {
-namespace {
-
-std::string hex(uint64_t v, int digits) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "0x%0*llX", digits, static_cast<unsigned long long>(v));
-  return buf;
-}
-
-uint32_t bit_reverse(uint32_t v, int bits) {
-  uint32_t r = 0;
-  for (int k = 0; k < bits; ++k) r |= ((v >> k) & 1u) << (bits - 1 - k);
-  return r;
-}
-
-constexpr uint8_t UREG_PX = 0xDB;
-
-}  // namespace
 
 Error::Error(uint32_t pc, uint64_t word, const std::string& what)
     : std::runtime_error("SHARC core stopped at PC " + hex(pc, 5) + " (word " + hex(word, 12) +
@@ -34,7 +18,7 @@ Error::Error(uint32_t pc, uint64_t word, const std::string& what)
       pc_(pc),
       word_(word) {}
 
-Core::Core(ExternalPort& port) : port_(port), slots_(kSlots) {
+Core::Core(ExternalPort& port) : port_(port), slots_(kSlots), slot_base_(slots_.data()) {
   reset();
 }
 
@@ -45,13 +29,15 @@ void Core::reset() {
   s_.iop.reg[IopRegisters::VIRPT] = irq::VECTOR_BASE + irq::VECTOR_STRIDE * irq::VIRPTI;
   idle_ = halted_ = false;
   delay_count_ = 0;
-  irq_hold_ = bank_delay_ = 0;
+  hold_until_ = 0;
+  bank_delay_ = 0;
   banks_mode1_ = pending_banks_ = 0;
   timer_on_ = false;
   timer_prev_zero_ = UINT64_MAX;
   pin_latch_at_ = {};
   pin_level_ = {};
-  dag_loaded_ = dag_loaded_prev_ = 0;
+  dag_loaded_ = 0;
+  dag_load_at_ = 0;
   cache_valid_ = {};
   cache_lru_ = {};
   refresh_loop_cache();
@@ -63,9 +49,13 @@ void Core::reset() {
 // Memory
 
 void Core::invalidate_overlapping(int block, uint32_t index32) {
+  // Normal words of group g (4096 words) overlap 48-bit groups 2(g/3) and 2(g/3)+1: nothing to
+  // do unless one of those holds decoded instructions.
+  const uint32_t pair = (index32 >> 12) / 3;
+  if (!((decoded_groups_[block] >> (2 * pair)) & 3u)) return;
   uint32_t w[2];
   const int n = mem_.overlapping48(index32, w);
-  for (int k = 0; k < n; ++k) slots_[block * addr::BLOCK_INSTRUCTIONS + w[k]].filled = false;
+  for (int k = 0; k < n; ++k) invalidate_slot(block * addr::BLOCK_INSTRUCTIONS + w[k]);
 }
 
 void Core::write_pm48(uint32_t address, uint64_t word) {
@@ -73,7 +63,7 @@ void Core::write_pm48(uint32_t address, uint64_t word) {
   uint32_t idx;
   if (internal_block(address, blk, idx) && idx < addr::BLOCK_INSTRUCTIONS) {
     mem_.write48(blk, idx, word & kWordMask);
-    slots_[blk * addr::BLOCK_INSTRUCTIONS + idx].filled = false;
+    invalidate_slot(blk * addr::BLOCK_INSTRUCTIONS + idx);
     return;
   }
   if (address >= addr::EXTERNAL_BEGIN) {
@@ -126,137 +116,8 @@ uint32_t Core::read_dm32(uint32_t address) {
   throw Error(address, 0, "no 32-bit memory at this address");
 }
 
-// A data read as the executing instruction does it. Returns the value in register layout
-// (32-bit data in bits 39..8; 40-bit data when the block is in extended-word mode).
-uint64_t Core::mem_read(uint32_t address, bool pm, bool wide48, uint8_t code) {
-  int blk;
-  uint32_t idx;
-  (pm ? pm_access_ : dm_access_) = true;
-  if (internal_block(address, blk, idx)) {
-    (pm ? pm_block_ : dm_block_) = blk;
-    const bool imdw = (s_.iop.reg[IopRegisters::SYSCON] >> (8 + blk)) & 1;
-    if (wide48 || (imdw && code < 0x10)) {
-      if (idx >= addr::BLOCK_INSTRUCTIONS) fail("48-bit access beyond the block", address);
-      const uint64_t w = mem_.read48(blk, idx);
-      return wide48 ? w : (w >> 8);
-    }
-    return uint64_t(mem_.read32(blk, idx)) << 8;
-  }
-  (pm ? pm_block_ : dm_block_) = -1;
-  if (short_block(address, blk, idx)) {
-    const uint16_t h = mem_.read16(blk, idx);
-    const uint32_t v = (s_.mode1 & mode1::SSE) ? uint32_t(int32_t(int16_t(h))) : h;
-    return uint64_t(v) << 8;
-  }
-  if (address < addr::IOP_END) {
-    extra_ += timing::IOP_ACCESS_EXTRA;
-    return uint64_t(s_.iop.reg[address]) << 8;
-  }
-  if (address >= 0x80000) {
-    ExternalAccess a{address, 0, false, pm ? Bus::Pm : Bus::Dm, cycle_ + extra_};
-    charge_external(address, a.bus, a);
-    return wide48 ? (a.data & kWordMask) : (uint64_t(uint32_t(a.data)) << 8);
-  }
-  fail("data read from unmapped address " + hex(address, 8), address);
-}
-
-void Core::mem_write(uint32_t address, bool pm, uint64_t v, uint8_t code) {
-  int blk;
-  uint32_t idx;
-  const bool wide48 = pm && code == UREG_PX;
-  (pm ? pm_access_ : dm_access_) = true;
-  if (hook_) mem_log_.push_back({address, wide48 ? v : uint64_t(uint32_t(v >> 8)), wide48});
-  if (internal_block(address, blk, idx)) {
-    (pm ? pm_block_ : dm_block_) = blk;
-    const bool imdw = (s_.iop.reg[IopRegisters::SYSCON] >> (8 + blk)) & 1;
-    if (wide48 || (imdw && code < 0x10)) {
-      if (idx >= addr::BLOCK_INSTRUCTIONS) fail("48-bit access beyond the block", address);
-      mem_.write48(blk, idx, wide48 ? v : (v << 8));
-      slots_[blk * addr::BLOCK_INSTRUCTIONS + idx].filled = false;
-    } else {
-      mem_.write32(blk, idx, uint32_t(v >> 8));
-      invalidate_overlapping(blk, idx);
-    }
-    return;
-  }
-  (pm ? pm_block_ : dm_block_) = -1;
-  if (short_block(address, blk, idx)) {
-    mem_.write16(blk, idx, uint16_t(v >> 8));
-    invalidate_overlapping(blk, idx >> 1);
-    return;
-  }
-  if (address < addr::IOP_END) {
-    extra_ += timing::IOP_ACCESS_EXTRA;
-    const uint32_t value = uint32_t(v >> 8);
-    if (address == IopRegisters::SYSTAT) return;  // read-only
-    s_.iop.reg[address] = value;
-    if (address == IopRegisters::VIRPT) latch(irq::VIRPTI);  // writing VIRPT interrupts [U-7.7.2]
-    return;
-  }
-  if (address >= 0x80000) {
-    ExternalAccess a{address, wide48 ? v : uint32_t(v >> 8), true, pm ? Bus::Pm : Bus::Dm,
-                     cycle_ + extra_};
-    charge_external(address, a.bus, a);
-    return;
-  }
-  fail("data write to unmapped address " + hex(address, 8), address);
-}
-
 // ---------------------------------------------------------------------------------------------
 // DAGs (sharc.md §5)
-
-int32_t Core::m_value(int mreg) const {
-  return int32_t(s_.dag.m[mreg]);
-}
-
-uint32_t Core::post_modify(int ireg, int32_t modify) {
-  Dags& g = s_.dag;
-  int64_t n = int64_t(g.i[ireg]) + modify;
-  const uint32_t len = g.l[ireg];
-  if (len != 0) {  // circular buffer B .. B+L-1 (wrap when I >= B+L or I < B)
-    const int64_t base = g.b[ireg];
-    bool wrapped = false;
-    if (modify >= 0 && n >= base + len) {
-      n -= len;
-      wrapped = true;
-    } else if (modify < 0 && n < base) {
-      n += len;
-      wrapped = true;
-    }
-    if (wrapped && ireg == 7) {
-      s_.stky |= stky::CB7S;
-      latch(irq::CB7I);
-    }
-    if (wrapped && ireg == 15) {
-      s_.stky |= stky::CB15S;
-      latch(irq::CB15I);
-    }
-  }
-  g.i[ireg] = ireg >= 8 ? uint32_t(n) & 0xFFFFFFu : uint32_t(n);
-  return g.i[ireg];
-}
-
-void Core::note_dag_use(int ireg, int mreg) {
-  uint64_t mask = (1ull << ireg) | (1ull << (32 + ireg)) | (1ull << (48 + ireg));
-  if (mreg >= 0) mask |= 1ull << (16 + mreg);
-  if (dag_loaded_prev_ & mask) charge_dag_stall();
-}
-
-void Core::note_dag_load(uint8_t code) {
-  if (code >= 0x10 && code < 0x50) {
-    dag_loaded_ |= 1ull << (code - 0x10);
-    if (code >= 0x40) dag_loaded_ |= 1ull << (code - 0x40);  // B write loads I too
-  }
-}
-
-// Address of a DAG access. `pre`: I + modify, no update; else I, then I += modify (circular).
-uint32_t Core::dag_address(int ireg, int32_t modify, bool pre, bool update) {
-  uint32_t a = pre ? s_.dag.i[ireg] + uint32_t(modify) : s_.dag.i[ireg];
-  if (!pre && update) post_modify(ireg, modify);
-  if (ireg == 0 && (s_.mode1 & mode1::BR0)) a = bit_reverse(a, 32);
-  if (ireg == 8 && (s_.mode1 & mode1::BR8)) a = bit_reverse(a & 0xFFFFFFu, 24);
-  return ireg >= 8 ? a & 0xFFFFFFu : a;
-}
 
 // ---------------------------------------------------------------------------------------------
 // Universal registers (sharc.md §4). Values in register layout: R registers 40 bits, 32-bit
@@ -333,6 +194,7 @@ uint32_t Core::read_ureg32(uint8_t code) {
 }
 
 void Core::write_ureg(uint8_t code, uint64_t v) {
+  declare(code);
   if (code < 0x10) {
     s_.r[code] = v & 0xFFFFFFFFFFull;
     return;
@@ -345,6 +207,7 @@ void Core::write_ureg(uint8_t code, uint64_t v) {
 }
 
 void Core::write_ureg32(uint8_t code, uint32_t v) {
+  declare(code);
   const int n = code & 0xF;
   const bool dag2 = n >= 8;
   note_dag_load(code);
@@ -450,7 +313,7 @@ void Core::write_sysreg_by_sreg(unsigned sreg, uint32_t v) {
       return;
     case 0x9:
       s_.irptl = v;
-      irq_hold_ = timing::SYSREG_EFFECT_LATENCY;
+      hold_interrupts();
       return;
     case 0xA:
       write_mode2(v);
@@ -466,8 +329,8 @@ void Core::write_sysreg_by_sreg(unsigned sreg, uint32_t v) {
       return;
     }
     case 0xD:
-      s_.imask = v | (1u << irq::RSTI);
-      irq_hold_ = timing::SYSREG_EFFECT_LATENCY;
+      s_.imask = v;
+      hold_interrupts();
       return;
     case 0xE:
       s_.stky = v;
@@ -475,7 +338,7 @@ void Core::write_sysreg_by_sreg(unsigned sreg, uint32_t v) {
       return;
     case 0xF:
       s_.imaskp = v;
-      irq_hold_ = timing::SYSREG_EFFECT_LATENCY;
+      hold_interrupts();
       return;
     default:
       fail("unsupported system register " + hex(sreg, 1), sreg);
@@ -486,7 +349,7 @@ void Core::write_mode1(uint32_t v) {
   s_.mode1 = v;
   pending_banks_ = v;
   bank_delay_ = int(timing::SYSREG_EFFECT_LATENCY) + 1;  // counted down after this instruction
-  irq_hold_ = timing::SYSREG_EFFECT_LATENCY;
+  hold_interrupts();
 }
 
 void Core::apply_banks(uint32_t m) {
@@ -546,7 +409,7 @@ void Core::write_mode2(uint32_t v) {
     timer_zero_ = cycle_ + timing::TIMER_START_LATENCY + s_.timer.tcount - 1;
     timer_prev_zero_ = UINT64_MAX;
   }
-  irq_hold_ = timing::SYSREG_EFFECT_LATENCY;
+  hold_interrupts();
   recompute_next_event();
 }
 
@@ -557,11 +420,20 @@ void Core::latch(int bit) {
   // While an interrupt is in service its IRPTL bit is held clear [H26-LATCH].
   if (s_.imaskp & (1u << bit)) return;
   s_.irptl |= 1u << bit;
+  attention();
 }
 
 void Core::raise_irq(int pin) {
   if (pin < 0 || pin > 2) return;
   pin_latch_at_[pin] = cycle_ + timing::IRQ_PIN_SYNC_CYCLES;
+  recompute_next_event();
+}
+
+void Core::write_virpt_external(uint32_t value) {
+  // Ignored while a vector interrupt is in service; a pending one takes the new vector.
+  if (s_.imaskp & (1u << irq::VIRPTI)) return;
+  s_.iop.reg[IopRegisters::VIRPT] = value;
+  pin_latch_at_[3] = cycle_ + timing::VIRPT_LATENCY - timing::INTERRUPT_ENTRY_CYCLES;
   recompute_next_event();
 }
 
@@ -585,7 +457,8 @@ void Core::recompute_next_event() {
   uint64_t next = timer_on_ ? timer_zero_ + 1 : UINT64_MAX;
   for (uint64_t at : pin_latch_at_)
     if (at && at < next) next = at;
-  next_event_ = next;
+  real_next_event_ = next;
+  next_event_ = attention_ ? 0 : next;
 }
 
 void Core::process_events() {
@@ -597,8 +470,8 @@ void Core::process_events() {
     timer_prev_zero_ = timer_zero_ + k * period;
     timer_zero_ = timer_prev_zero_ + period;
   }
-  static constexpr int pin_bit[3] = {irq::IRQ0I, irq::IRQ1I, irq::IRQ2I};
-  for (int p = 0; p < 3; ++p) {
+  static constexpr int pin_bit[4] = {irq::IRQ0I, irq::IRQ1I, irq::IRQ2I, irq::VIRPTI};
+  for (int p = 0; p < 4; ++p) {
     if (pin_latch_at_[p] && cycle_ >= pin_latch_at_[p]) {
       latch(pin_bit[p]);
       pin_latch_at_[p] = 0;
@@ -619,9 +492,17 @@ int Core::acceptable_interrupt() const {
 }
 
 void Core::take_interrupt(int bit) {
-  const uint64_t start = cycle_;
-  State before;
-  if (hook_) before = s_;
+  if (hook_) {  // trace: record the entry as its own commit
+    const State before = s_;
+    const uint64_t start = cycle_;
+    enter_interrupt(bit);
+    emit_commit(before, before.pc, 0, start, bit);
+    return;
+  }
+  enter_interrupt(bit);
+}
+
+void Core::enter_interrupt(int bit) {
   push_pc(s_.pc);
   if (irq::PUSHES_STATUS & (1u << bit)) push_status();
   s_.irptl &= ~(1u << bit);
@@ -630,9 +511,9 @@ void Core::take_interrupt(int bit) {
                              : irq::VECTOR_BASE + irq::VECTOR_STRIDE * uint32_t(bit);
   const bool woke = idle_;
   idle_ = false;
+  if (s_.irptl & s_.imask) attention();  // another interrupt may be pending behind this one
   // Entry aborts the two instructions in fetch/decode (timing.h INTERRUPT_ENTRY_CYCLES).
   cycle_ += timing::INTERRUPT_ENTRY_CYCLES + (woke ? timing::IDLE_WAKEUP_EXTRA : 0);
-  if (hook_) emit_commit(before, before.pc, 0, start, bit);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -677,6 +558,7 @@ void Core::push_status() {
 void Core::pop_status() {
   if (s_.status_sp == 0) return;
   const State::StatusEntry e = s_.status_stack[--s_.status_sp];
+  if (s_.irptl & s_.imask) attention();  // MODE1 (IRPTEN, NESTM) restored
   s_.astat = e.astat;
   s_.mode1 = e.mode1;
   bank_delay_ = 0;
@@ -725,36 +607,6 @@ void Core::start_loop(uint32_t end, unsigned term, uint32_t count, bool counter)
   extra_ += timing::DO_SETUP_EXTRA;
 }
 
-// After the instruction at `pc` completed with sequential flow.
-void Core::loop_end_checks(uint32_t pc) {
-  if (pc == loop_test_pc_) {
-    LoopEntry& e = s_.loop_stack[s_.loop_sp - 1];
-    bool done;
-    if (e.type != 0) {
-      uint32_t& c = s_.lcntr_stack[s_.loop_sp - 1];
-      done = c == 1;
-      if (!done) --c;
-    } else {
-      done = e.term != 31 && loop_cond_;
-    }
-    if (done) {
-      // Short counter loops: the sequencer fills up to three fetch slots (timing.h).
-      if (e.type != 0) extra_ += timing::short_loop_extra(e.length, e.count);
-      pop_pc();
-      pop_loop();
-    } else {
-      e.back = true;
-    }
-  }
-  if (pc == loop_end_pc_ && s_.loop_sp) {
-    LoopEntry& e = s_.loop_stack[s_.loop_sp - 1];
-    if (e.back) {
-      e.back = false;
-      next_pc_ = s_.pcstkp ? s_.pc_stack[s_.pcstkp - 1] : pc + 1;
-    }
-  }
-}
-
 void Core::stack_ops(unsigned bits) {
   if (bits & 0x40) {  // PUSH LOOP: new empty loop entry, counter = LCNTR
     if (s_.loop_sp >= LOOP_STACK_DEPTH) {
@@ -780,18 +632,6 @@ void Core::stack_ops(unsigned bits) {
 // ---------------------------------------------------------------------------------------------
 // Sequencer: branches
 
-void Core::branch(uint32_t target, bool delayed, bool is_call, uint32_t pc) {
-  // CALL pushes n+1, CALL (DB) n+3 (sharc.md §6.3, [U-3-11]).
-  if (is_call) push_pc(delayed ? pc + 3 : pc + 1);
-  if (delayed) {
-    delay_target_ = target & 0xFFFFFFu;
-    delay_count_ = int(timing::DELAY_SLOTS) + 1;
-  } else {
-    next_pc_ = target & 0xFFFFFFu;
-    charge_branch_abort();
-  }
-}
-
 void Core::do_return(bool rti, bool delayed) {
   const uint32_t target = pop_pc();
   if (rti && s_.imaskp) {
@@ -804,7 +644,7 @@ void Core::do_return(bool rti, bool delayed) {
       const int pin = pin_of_bit[bit];
       if (pin_level_[pin] && !((s_.mode2 >> pin) & 1)) raise_irq(pin);
     }
-    irq_hold_ = timing::SYSREG_EFFECT_LATENCY;
+    hold_interrupts();
   }
   if (delayed) {
     delay_target_ = target;
@@ -818,61 +658,6 @@ void Core::do_return(bool rti, bool delayed) {
 // ---------------------------------------------------------------------------------------------
 // Timing rules (timing.h)
 
-void Core::charge_branch_abort() {
-  extra_ += timing::BRANCH_ABORT_CYCLES;
-}
-
-void Core::charge_dag_stall() {
-  if (dag_stalled_) return;
-  dag_stalled_ = true;
-  extra_ += timing::DAG_LOAD_USE_STALL;
-}
-
-// The instruction fetched while `pc` executes: two slots ahead in program order.
-uint32_t Core::fetch_address_during(uint32_t pc) const {
-  if (delay_count_ == 2) return delay_target_;
-  if (delay_count_ == 1) return delay_target_ + 1;
-  if (s_.loop_sp) {
-    const LoopEntry& e = s_.loop_stack[s_.loop_sp - 1];
-    const uint32_t top = s_.pcstkp ? s_.pc_stack[s_.pcstkp - 1] : 0;
-    if (e.back && e.length >= 3 && pc == e.end - 1) return top;
-    if (e.back && e.length >= 3 && pc == e.end) return top + 1;
-  }
-  return pc + 2;
-}
-
-bool Core::cache_lookup_fill(uint32_t fa) {
-  if (s_.mode2 & mode2::CADIS) return false;
-  const unsigned set = fa & (timing::CACHE_SETS - 1);
-  for (int w = 0; w < timing::CACHE_WAYS; ++w) {
-    if (cache_valid_[set][w] && cache_tag_[set][w] == fa) {
-      cache_lru_[set] = uint8_t(1 - w);  // the other way is now least recently used
-      return true;
-    }
-  }
-  if (!(s_.mode2 & mode2::CAFRZ)) {
-    const int w = cache_lru_[set];
-    cache_tag_[set][w] = fa;
-    cache_valid_[set][w] = true;
-    cache_lru_[set] = uint8_t(1 - w);
-  }
-  return false;
-}
-
-void Core::charge_memory_conflicts(uint32_t pc) {
-  const uint32_t fa = fetch_address_during(pc);
-  int fetch_block = -1;
-  uint32_t idx;
-  internal_block(fa, fetch_block, idx);
-  bool fetch_conflict = false;
-  if (pm_access_) fetch_conflict = true;  // PM data and the fetch share the PM bus
-  if (dm_access_ && dm_block_ >= 0) {
-    if (pm_access_ && pm_block_ == dm_block_) extra_ += timing::BLOCK_CONFLICT_CYCLES;
-    if (!pm_access_ && fetch_block == dm_block_) fetch_conflict = true;
-  }
-  if (fetch_conflict && !cache_lookup_fill(fa)) extra_ += timing::CACHE_MISS_CYCLES;
-}
-
 void Core::charge_external(uint32_t address, Bus bus, ExternalAccess& a) {
   a.bus = bus;
   const int region = timing::external_bank(address, s_.iop.reg[IopRegisters::SYSCON]);
@@ -880,6 +665,10 @@ void Core::charge_external(uint32_t address, Bus bus, ExternalAccess& a) {
   timing::wait_fields(s_.iop.reg[IopRegisters::WAIT], region, mode, states);
   const uint32_t device = port_.access(a);
   extra_ += timing::external_cycles(mode, states, device) - 1;
+  if (stop_after_external_) {  // let run() return after this instruction
+    external_stop_ = true;
+    attention();
+  }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -888,156 +677,150 @@ void Core::charge_external(uint32_t address, Bus bus, ExternalAccess& a) {
 void Core::fail(const std::string& why, uint64_t word) {
   halted_ = true;
   (void)word;
-  throw Error(s_.pc, current_word_, why);
+  throw Error(s_.pc, word_at(s_.pc), why);
 }
 
-const Decoded& Core::decoded(uint32_t pc, uint64_t& word) {
+const Core::Slot& Core::slot_for(uint32_t pc) const {
   int blk;
   uint32_t idx;
-  if (internal_block(pc, blk, idx) && idx < addr::BLOCK_INSTRUCTIONS) {
-    Slot& slot = slots_[blk * addr::BLOCK_INSTRUCTIONS + idx];
-    if (!slot.filled) {
-      slot.word = mem_.read48(blk, idx);
-      slot.d = decode(slot.word);
-      slot.ok = slot.d.valid && compute_valid(slot.d.compute);
-      slot.filled = true;
-    }
-    word = slot.word;
-    current_word_ = word;
+  if (internal_block(pc, blk, idx) && idx < addr::BLOCK_INSTRUCTIONS)
+    return slots_[uint32_t(blk) * addr::BLOCK_INSTRUCTIONS + idx];
+  return external_slot_;
+}
+
+uint64_t Core::word_at(uint32_t pc) const {
+  int blk;
+  uint32_t idx;
+  if (internal_block(pc, blk, idx) && idx < addr::BLOCK_INSTRUCTIONS) return mem_.read48(blk, idx);
+  if (pc >= addr::EXTERNAL_BEGIN) return external_slot_.word;
+  return 0;
+}
+
+const Core::Slot& Core::decoded_slow(uint32_t pc) {
+  // Block 0 instructions live at 0x20000.., block 1 at 0x28000.. (aliases 0x30000, 0x38000).
+  uint32_t index = pc - addr::INTERNAL_BEGIN;
+  if (index >= addr::BLOCK_INSTRUCTIONS) {
+    int blk;
+    uint32_t idx;
+    index = (internal_block(pc, blk, idx) && blk == 1 && idx < addr::BLOCK_INSTRUCTIONS)
+                ? addr::BLOCK_INSTRUCTIONS + idx
+                : kSlots;
+  }
+  if (index < kSlots) {
+    Slot& slot = slots_[index];
+    if (!slot.filled) fill(slot, index);
     if (!slot.ok) {
       fail(slot.d.valid ? "unsupported compute operation" : "illegal instruction: " + slot.d.reason,
-           word);
+           slot.word);
     }
-    return slot.d;
+    return slot;
   }
   if (pc >= addr::EXTERNAL_BEGIN) {  // external code: fetched over the port each time
     ExternalAccess a{pc, 0, false, Bus::Fetch, cycle_};
     charge_external(pc, Bus::Fetch, a);
-    word = a.data & kWordMask;
-    current_word_ = word;
-    external_decoded_ = decode(word);
-    if (!external_decoded_.valid || !compute_valid(external_decoded_.compute))
-      fail("illegal instruction: " + external_decoded_.reason, word);
-    return external_decoded_;
+    external_slot_.word = a.data & kWordMask;
+    external_slot_.d = decode(external_slot_.word);
+    external_slot_.cc = compile_compute(external_slot_.d.compute);
+    if (!external_slot_.d.valid || !compute_valid(external_slot_.d.compute))
+      fail("illegal instruction: " + external_slot_.d.reason, external_slot_.word);
+    return external_slot_;
   }
-  current_word_ = 0;
   fail("instruction fetch from an address without program memory", 0);
 }
 
-bool Core::condition(unsigned code) const {
-  const uint32_t a = s_.astat;
-  bool t;
-  switch (code & 0xF) {
-    case 0:
-      t = a & astat::AZ;
-      break;
-    case 1:
-      t = !(a & astat::AZ) && (a & astat::AN);
-      break;
-    case 2:
-      t = (a & astat::AZ) || (a & astat::AN);
-      break;
-    case 3:
-      t = a & astat::AC;
-      break;
-    case 4:
-      t = a & astat::AV;
-      break;
-    case 5:
-      t = a & astat::MV;
-      break;
-    case 6:
-      t = a & astat::MN;
-      break;
-    case 7:
-      t = a & astat::SV;
-      break;
-    case 8:
-      t = a & astat::SZ;
-      break;
-    case 9:
-    case 10:
-    case 11:
-    case 12:
-      t = (a >> (19 + (code & 0xF) - 9)) & 1;
-      break;
-    case 13:
-      t = a & astat::BTF;
-      break;
-    case 14:
-      t = false;
-      break;  // BM: single-processor system, never bus master
-    default:  // 15 = NOT LCE, 31 = TRUE
-      return code == 31 ? true : s_.curlcntr() != 1;
-  }
-  return code >= 16 ? !t : t;
-}
-
-void Core::step() {
-  const uint32_t pc = s_.pc;
-  uint64_t word;
-  const Decoded& d = decoded(pc, word);
-  next_pc_ = pc + 1;
-  extra_ = 0;
-  dm_access_ = pm_access_ = false;
-  dag_loaded_prev_ = dag_loaded_;
-  dag_loaded_ = 0;
-  dag_stalled_ = false;
-  if (pc == loop_test_pc_) {
-    const LoopEntry& e = s_.loop_stack[s_.loop_sp - 1];
-    loop_cond_ = e.type == 0 && condition(e.term);  // flags as seen by e-2
-  }
-  execute_form(d);
-  if (dm_access_ || pm_access_) charge_memory_conflicts(pc);
-  if (delay_count_) {
-    if (--delay_count_ == 0) next_pc_ = delay_target_;
-  } else if (next_pc_ == pc + 1) {
-    loop_end_checks(pc);
-  }
-  if (bank_delay_ && --bank_delay_ == 0) apply_banks(pending_banks_);
-  s_.pc = next_pc_;
-  cycle_ += timing::BASE_CYCLES + extra_;
-  ++instret_;
-}
-
-uint64_t Core::run(uint64_t max_cycles) {
-  const uint64_t start = cycle_;
-  const uint64_t limit = max_cycles > UINT64_MAX - start ? UINT64_MAX : start + max_cycles;
-  if (halted_) return 0;
-  end_run_ = false;
-  while (cycle_ < limit && !end_run_) {
-    if (cycle_ >= next_event_) process_events();
-    int irq = -1;
-    if (irq_hold_) {
-      --irq_hold_;
-    } else if (s_.irptl & s_.imask) {
-      irq = acceptable_interrupt();
-    }
-    if (irq >= 0) {
-      take_interrupt(irq);
-      continue;
-    }
-    if (idle_) {  // wait for the next event, or give up if nothing can wake the core
-      if (next_event_ == UINT64_MAX) break;
-      cycle_ = next_event_ < limit ? next_event_ : limit;
-      continue;
-    }
-    if (!hook_) {
-      step();
-    } else {
-      const State before = s_;
-      const uint64_t at = cycle_;
-      const uint32_t pc = s_.pc;
-      mem_log_.clear();
-      step();
-      emit_commit(before, pc, current_word_, at, -1);
-    }
-  }
-  return cycle_ - start;
+void Core::fill(Slot& slot, uint32_t index) {
+  const int blk = index >= addr::BLOCK_INSTRUCTIONS ? 1 : 0;
+  slot.word = mem_.read48(blk, index - uint32_t(blk) * addr::BLOCK_INSTRUCTIONS);
+  slot.d = decode(slot.word);
+  slot.ok = slot.d.valid && compute_valid(slot.d.compute);
+  slot.cc = compile_compute(slot.d.compute);
+  slot.filled = true;
+  slot.ready = slot.ok;
+  decoded_groups_[blk] |= 1u << ((index - uint32_t(blk) * addr::BLOCK_INSTRUCTIONS) >> 12);
 }
 
 // ---------------------------------------------------------------------------------------------
 // Trace: the registers an instruction wrote, found by comparing the state before and after.
+
+// Destination registers of a compute field (via the shared table's compute decoder).
+void Core::compute_destinations(uint32_t field, std::vector<uint16_t>& out) {
+  if (field == 0) return;
+  const Compute c = decode_compute(field);
+  auto mr = [&](bool b) {
+    const uint16_t base = b ? pseudo::MR0B : pseudo::MR0F;
+    for (uint16_t k = 0; k < 3; ++k) out.push_back(uint16_t(base + k));
+  };
+  switch (c.kind) {
+    case ComputeKind::Alu:
+      if (c.opcode != 0x0A && c.opcode != 0x8A) out.push_back(c.rn);
+      break;
+    case ComputeKind::AluDual:
+      out.push_back(c.ra);
+      out.push_back(c.rs);
+      break;
+    case ComputeKind::Mul: {
+      const unsigned op = c.opcode;
+      const bool to_mr = (op >> 6) != 0 ? ((op >> 2) & 1)
+                                        : (op == 0x14 || op == 0x16 || ((op & 0x04) && op != 0x30));
+      if (to_mr) {
+        mr((op >> 1) & 1);
+      } else {
+        out.push_back(c.rn);
+      }
+      break;
+    }
+    case ComputeKind::Shift:
+      if (c.opcode != 0xCC) out.push_back(c.rn);
+      break;
+    case ComputeKind::Multi: {
+      const unsigned g = c.opcode & ~3u;
+      if (g == 0x08 || g == 0x10) {
+        mr(false);
+      } else {
+        out.push_back(c.rm);
+      }
+      out.push_back(c.ra);
+      break;
+    }
+    case ComputeKind::MultiDual:
+      out.push_back(c.rm);
+      out.push_back(c.ra);
+      out.push_back(c.rs);
+      break;
+    case ComputeKind::MrTransfer:
+      if (c.mr_to_reg) {
+        out.push_back(c.rk);
+      } else {
+        out.push_back(uint16_t(pseudo::MR0F + c.mreg));
+      }
+      break;
+    default:
+      break;
+  }
+}
+
+uint64_t Core::current_value(uint16_t code) {
+  switch (code) {
+    case pseudo::MR0F:
+      return s_.mrf.mr0;
+    case pseudo::MR1F:
+      return s_.mrf.mr1;
+    case pseudo::MR2F:
+      return s_.mrf.mr2;
+    case pseudo::MR0B:
+      return s_.mrb.mr0;
+    case pseudo::MR1B:
+      return s_.mrb.mr1;
+    case pseudo::MR2B:
+      return s_.mrb.mr2;
+    default:
+      break;
+  }
+  if (code < 0x10) return s_.r[code];
+  if (code == UREG_PX) return s_.px;
+  if (code == 0xDF) return tcount();
+  return read_ureg32(uint8_t(code));
+}
 
 void Core::emit_commit(const State& b, uint32_t pc, uint64_t word, uint64_t start, int irq) {
   Commit c;
@@ -1078,6 +861,13 @@ void Core::emit_commit(const State& b, uint32_t pc, uint64_t word, uint64_t star
   reg(pseudo::MR0B, b.mrb.mr0, s_.mrb.mr0);
   reg(pseudo::MR1B, b.mrb.mr1, s_.mrb.mr1);
   reg(pseudo::MR2B, b.mrb.mr2, s_.mrb.mr2);
+  // Declared destinations whose value did not change are written too (as Spike logs them).
+  for (uint16_t code : declared_) {
+    bool listed = false;
+    for (const RegWrite& w : c.regs) listed = listed || w.code == code;
+    if (!listed) c.regs.push_back({code, current_value(code)});
+  }
+  declared_.clear();
   c.mem = mem_log_;
   mem_log_.clear();
   hook_->commit(c);

@@ -4,32 +4,56 @@
 // ------------------------------------------------------
 //   ExternalPort& port = ...;        // memory.h: the board implements access() -> cycles
 //   Core core(port);                 // constructed in the reset state
-//   core.write_pm48(addr, word);     // load code (48-bit words) / data (write_dm32)
-//   core.reset();                    // RSTI: registers to reset values, PC = 0x20004
+//   core.load(image);                // an assembled image (bdda/sharc/image.h); sets no PC
+//   core.state().pc = image.entry;   //   (reset leaves PC at the RSTI vector 0x20004)
+//   core.write_pm48(addr, word);     // or load code (48-bit words) / data (write_dm32)
+//   core.reset();                    // RSTI: registers to reset values, PC = 0x20004; memory
+//                                    // and the cycle counter are kept
 //   uint64_t n = core.run(max);      // run at most `max` cycles; returns the cycles that passed
 //                                    // (may exceed `max` by the penalty cycles of the last
-//                                    // instruction). Returns early when the core is in IDLE and
-//                                    // nothing internal (timer, pending latch) can wake it.
+//                                    // instruction). Time spent in IDLE counts; while idle the
+//                                    // core skips ahead to its next internal event (timer
+//                                    // expiry, pin latch). Returns early (n < max) only when it
+//                                    // sits in IDLE and nothing internal can wake it.
+//   core.idle_until(c);              // while in IDLE: let time pass up to cycle c (a wrapper
+//                                    // calls this before raising the event that wakes the core)
+//   core.raise_irq(0..2);            // edge on IRQ0..2 (latched IRQ_PIN_SYNC_CYCLES later)
+//   core.set_irq_level(pin, level);  // pin level; level-sensitive pins (MODE2.IRQxE = 0)
+//                                    // re-request after each RTI while held
+//   core.write_virpt_external(v);    // a host / other master writes VIRPT (vector interrupt)
 //   core.end_run();                  // from inside ExternalPort::access(): run() returns after
 //                                    // the instruction in progress
-//   core.raise_irq(0..2);            // edge on IRQ0..2 (latched after the pin synchroniser)
-//   core.set_irq_level(pin, level);  // level-sensitive pins (MODE2.IRQxE = 0)
 //   core.set_flag_input(n, level);   // FLAG0..3 inputs
 //   core.cycle();                    // cycles since construction
-//   core.idle();                     // true while the core sits in IDLE
-//   core.state();                    // the architectural state (state.h), readable and writable
-//   core.set_commit_hook(&hook);     // per-instruction commit log; nullptr (default) = off, and
-//                                    // then it costs nothing
+//   core.instructions();             // instructions executed
+//   core.idle();  core.halted();     // in IDLE / stopped by an Error
+//   core.state();                    // the architectural state (state.h); may be read and
+//                                    // changed between run() calls
+//   core.tcount(); read_ureg32(code); write_ureg32(code, v);  // registers by ureg code
+//   core.set_stop_after_external(true);  // run() returns after each instruction that used the
+//                                    // external port (in addition to the synchronous callback)
+//   core.set_commit_hook(&hook);     // commit log: one Commit per executed instruction and per
+//                                    // interrupt entry (cycle, cycles, PC, word, registers and
+//                                    // memory words written); nullptr (default) = off, and then
+//                                    // it costs nothing
 //
 // External accesses are synchronous: during ExternalPort::access() the access's start cycle is
 // in ExternalAccess::cycle (== core.cycle() + cycles already spent in the instruction), so a
-// wrapper can annotate time. The returned cycle count is combined with the WAIT register.
+// wrapper can annotate time. The device's cycle count (ACK) is combined with the WAIT
+// register's wait states and wait mode (timing.h external_cycles). External addresses are
+// >= 0x400000 (banks MS0-3, then unbanked) and the multiprocessor space 0x80000-0x3FFFFF.
 //
-// Errors: an illegal or unsupported instruction word, a jump outside memory, or LCNTR = 0 at a
-// DO throws sharc::iss::Error naming the PC and the word; the core stays stopped (halted()).
+// Errors: an illegal or unsupported instruction word, a fetch or data access where there is no
+// memory, or LCNTR = 0 at a DO throws sharc::iss::Error naming the PC and the word; the core
+// stays stopped (halted(), run() returns 0).
 //
-// Timing: every timing rule is in timing.h and is applied in one place each (see core.cpp,
-// functions named after the rule).
+// Decoding goes through the shared instruction table (bdda/sharc/isa.h); decoded words are
+// cached per internal instruction address and the cache is invalidated by writes to the
+// overlapping memory, so self-modifying code and reloads work.
+//
+// Timing: every timing rule is in timing.h and applied in one place each (charge_* functions,
+// take_interrupt, loop_end_checks, the timer in write_mode2 / write_tcount / process_events);
+// docs/sharc-timing.md lists them with sources and confidence.
 #pragma once
 
 #include <array>
@@ -38,8 +62,10 @@
 #include <string>
 #include <vector>
 
+#include "adsp21062/core/compiled_compute.h"
 #include "adsp21062/core/memory.h"
 #include "adsp21062/core/state.h"
+#include "bdda/sharc/image.h"
 #include "bdda/sharc/isa.h"
 
 namespace bdda::sharc::iss {
@@ -94,9 +120,13 @@ class Core {
 
   void reset();
   uint64_t run(uint64_t max_cycles);
+  void idle_until(uint64_t cycle);
+  void load(const Image& image);
 
   void raise_irq(int pin);
   void set_irq_level(int pin, bool asserted);
+  // Another bus master (host, second DSP) writes this core's VIRPT register.
+  void write_virpt_external(uint32_t value);
   void set_flag_input(int flag, bool level);
 
   uint64_t cycle() const { return cycle_; }
@@ -106,9 +136,15 @@ class Core {
   State& state() { return s_; }
   const State& state() const { return s_; }
   void set_commit_hook(CommitHook* hook) { hook_ = hook; }
+  // With this on, run() returns right after every instruction that used the external port (so
+  // a wrapper can synchronise its clock with the access it just served).
+  void set_stop_after_external(bool on) { stop_after_external_ = on; }
   // Makes the current run() return after the instruction in progress (a SystemC wrapper whose
   // external access just scheduled a board event the core must not run past).
-  void end_run() { end_run_ = true; }
+  void end_run() {
+    external_stop_ = true;
+    attention();
+  }
 
   // Memory as the core sees it (internal, IOP, external through the port; no timing).
   void write_pm48(uint32_t address, uint64_t word);
@@ -126,18 +162,33 @@ class Core {
   struct Slot {
     bool filled = false;
     bool ok = false;
+    bool ready = false;  // filled && ok
     uint64_t word = 0;
+    CompiledCompute cc;
     Decoded d;
   };
   static constexpr uint32_t kSlots = 2 * addr::BLOCK_INSTRUCTIONS;
-  const Decoded& decoded(uint32_t pc, uint64_t& word);
+  const Slot& decoded(uint32_t pc) {
+    const uint32_t index = pc - addr::INTERNAL_BEGIN;
+    if (index < addr::BLOCK_INSTRUCTIONS && slot_base_[index].ready) return slot_base_[index];
+    return decoded_slow(pc);
+  }
+  const Slot& decoded_slow(uint32_t pc);
+  void fill(Slot& slot, uint32_t index);
+  uint64_t word_at(uint32_t pc) const;
+  const Slot& slot_for(uint32_t pc) const;
   void invalidate_overlapping(int block, uint32_t index32);
+  void invalidate_slot(uint32_t index) { slots_[index].filled = slots_[index].ready = false; }
 
   // Execution of one instruction; see core.cpp.
   void step();
-  void execute_form(const Decoded& d);
+  void execute_form(const Decoded& d, const CompiledCompute& cc);
   void jump_modifiers(const Decoded& d);
-  bool condition(unsigned code) const;
+  bool condition(unsigned code) const {
+    if (code == 31) return true;
+    return condition_slow(code);
+  }
+  bool condition_slow(unsigned code) const;
   [[noreturn]] void fail(const std::string& why, uint64_t word);
 
   // Data moves.
@@ -178,13 +229,39 @@ class Core {
   void latch(int bit);
   int acceptable_interrupt() const;
   void take_interrupt(int bit);
+  void enter_interrupt(int bit);
   void recompute_next_event();
+  // Make the interpreter loop look at interrupts/events at the next instruction boundary.
+  void attention() {
+    attention_ = true;
+    next_event_ = 0;
+  }
+  void hold_interrupts();
+  bool service(uint64_t limit);
+  void traced_step();
   uint32_t fetch_address_during(uint32_t pc) const;
 
   // Timing rules (timing.h), one function each.
   void charge_branch_abort();
   void charge_dag_stall();
   void charge_memory_conflicts(uint32_t pc);
+  // Trace support: a compute that ran, and registers an instruction loads (reported in the
+  // commit log even when the value does not change).
+  void run_compute(const CompiledCompute& cc) {
+    cc.run(s_);
+    compute_ran_ = true;
+  }
+  void declare(uint16_t code) {
+    if (hook_) declared_.push_back(code);
+  }
+  void load_dreg(int n, uint64_t v) {
+    s_.r[n] = v;
+    declare(uint16_t(n));
+  }
+  static void compute_destinations(uint32_t field, std::vector<uint16_t>& out);
+  uint64_t current_value(uint16_t code);
+  void begin_data() { dm_access_ = pm_access_ = false; }
+  void end_data(uint32_t pc) { charge_memory_conflicts(pc); }
   void charge_external(uint32_t address, Bus bus, ExternalAccess& a);
   bool cache_lookup_fill(uint32_t fetch_address);
 
@@ -195,6 +272,8 @@ class Core {
   State s_;
   InternalMemory mem_;
   std::vector<Slot> slots_;
+  Slot* slot_base_ = nullptr;
+  std::array<uint32_t, 2> decoded_groups_{};  // bit per 4096-instruction group with decoded slots
 
   uint64_t cycle_ = 0;
   uint64_t instret_ = 0;
@@ -207,8 +286,8 @@ class Core {
   uint32_t extra_ = 0;
   int dm_block_ = -1, pm_block_ = -1;  // internal block used by this instruction's data
   bool dm_access_ = false, pm_access_ = false;
-  uint64_t dag_loaded_ = 0, dag_loaded_prev_ = 0;  // bit per I/M/L/B register (ureg 0x10-0x4F)
-  bool dag_stalled_ = false;
+  // DAG registers loaded by instruction number dag_load_at_ (bit per ureg 0x10-0x4F).
+  uint64_t dag_loaded_ = 0, dag_load_at_ = 0;
 
   // Delayed branch.
   int delay_count_ = 0;
@@ -219,7 +298,7 @@ class Core {
   bool loop_cond_ = false;
 
   // System-register effect latency.
-  int irq_hold_ = 0;
+  uint64_t hold_until_ = 0;  // no interrupt recognition before this instruction count
   int bank_delay_ = 0;
   uint32_t banks_mode1_ = 0;  // MODE1 whose bank selects are in effect
   uint32_t pending_banks_ = 0;
@@ -230,19 +309,23 @@ class Core {
   uint64_t timer_prev_zero_ = UINT64_MAX;
 
   // Pins.
-  std::array<uint64_t, 3> pin_latch_at_{};  // cycle at which a raised edge latches (0 = none)
+  std::array<uint64_t, 4> pin_latch_at_{};  // IRQ0-2 / VIRPT latch cycle (0 = none)
   std::array<bool, 3> pin_level_{};
-  uint64_t next_event_ = UINT64_MAX;
+  uint64_t next_event_ = UINT64_MAX;       // 0 while attention_ is set
+  uint64_t real_next_event_ = UINT64_MAX;  // next timer expiry or pin latch
+  bool attention_ = false;
 
   // Instruction cache: tags per set and way, LRU way per set.
   std::array<std::array<uint32_t, 2>, 16> cache_tag_{};
   std::array<std::array<bool, 2>, 16> cache_valid_{};
   std::array<uint8_t, 16> cache_lru_{};
 
-  uint64_t current_word_ = 0;
-  Decoded external_decoded_;
+  Slot external_slot_;
   CommitHook* hook_ = nullptr;
   std::vector<MemWrite> mem_log_;
+  std::vector<uint16_t> declared_;
+  bool compute_ran_ = false;
+  bool stop_after_external_ = false, external_stop_ = false;
 };
 
 }  // namespace bdda::sharc::iss

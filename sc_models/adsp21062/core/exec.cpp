@@ -3,26 +3,22 @@
 // before the compute runs and loaded registers are written after it (sharc.md §3.6).
 #include "adsp21062/core/compute.h"
 #include "adsp21062/core/core.h"
+#include "adsp21062/core/core_hot.h"
+#include "adsp21062/core/timing.h"
 
 namespace bdda::sharc::iss {
 namespace {
 
-constexpr uint8_t UREG_PX = 0xDB;
 constexpr uint8_t NOT_A_DREG = 0xFF;
-
-uint32_t reverse_bits(uint32_t v, int bits) {
-  uint32_t r = 0;
-  for (int k = 0; k < bits; ++k) r |= ((v >> k) & 1u) << (bits - 1 - k);
-  return r;
-}
 
 }  // namespace
 
-void Core::execute_form(const Decoded& d) {
+[[gnu::always_inline]] inline void Core::execute_form(const Decoded& d, const CompiledCompute& cc) {
   const uint32_t pc = s_.pc;
   switch (d.form) {
     case Form::Type1DualMove: {
       const int di = d.dm_i, dmr = d.dm_m, pi = 8 + d.pm_i, pmr = 8 + d.pm_m;
+      begin_data();
       note_dag_use(di, dmr);
       note_dag_use(pi, pmr);
       const uint32_t da = dag_address(di, m_value(dmr), false, true);
@@ -38,13 +34,14 @@ void Core::execute_form(const Decoded& d) {
       } else {
         pv = mem_read(pa, true, false, d.pm_dreg);
       }
-      execute_compute(s_, d.compute);
-      if (!d.dm_write) s_.r[d.dm_dreg] = dv;
-      if (!d.pm_write) s_.r[d.pm_dreg] = pv;
+      run_compute(cc);
+      if (!d.dm_write) load_dreg(d.dm_dreg, dv);
+      if (!d.pm_write) load_dreg(d.pm_dreg, pv);
+      end_data(pc);
       return;
     }
     case Form::Type2Compute:
-      if (condition(d.cond)) execute_compute(s_, d.compute);
+      if (d.cond == 31 || condition(d.cond)) run_compute(cc);
       return;
     case Form::Type3UregMem:
     case Form::Type4DregImmMod: {
@@ -65,24 +62,27 @@ void Core::execute_form(const Decoded& d) {
       }
       const uint32_t a = dag_address(ir, modify, !post, post);
       const bool px48 = pm && code == UREG_PX;
+      begin_data();
       if (d.d) {
         mem_write(a, pm, px48 ? s_.px : read_ureg(code), code);
-        execute_compute(s_, d.compute);
+        run_compute(cc);
       } else {
         const uint64_t v = mem_read(a, pm, px48, code);
-        execute_compute(s_, d.compute);
+        run_compute(cc);
         if (px48) {
           s_.px = v;
+          declare(UREG_PX);
         } else {
           write_ureg(code, v);
         }
       }
+      end_data(pc);
       return;
     }
     case Form::Type5UregUreg: {
       if (!condition(d.cond)) return;
       const uint64_t v = read_ureg(d.src_ureg);
-      execute_compute(s_, d.compute);
+      run_compute(cc);
       write_ureg(d.ureg, v);
       return;
     }
@@ -93,13 +93,15 @@ void Core::execute_form(const Decoded& d) {
       note_dag_use(ir, mr);
       const uint32_t a = dag_address(ir, m_value(mr), false, true);
       uint64_t v = 0;
+      begin_data();
       if (d.d) {
         mem_write(a, pm, s_.r[d.dreg], d.dreg);
       } else {
         v = mem_read(a, pm, false, d.dreg);
       }
       execute_immediate_shift(s_, d.shiftop, uint32_t(d.imm) & 0xFFF, d.rn, d.rx);
-      if (!d.d) s_.r[d.dreg] = v;
+      if (!d.d) load_dreg(d.dreg, v);
+      end_data(pc);
       return;
     }
     case Form::Type6Shift:
@@ -111,7 +113,7 @@ void Core::execute_form(const Decoded& d) {
       const int ir = d.g ? 8 + d.i : d.i, mr = d.g ? 8 + d.m : d.m;
       note_dag_use(ir, mr);
       const int32_t modify = m_value(mr);
-      execute_compute(s_, d.compute);
+      run_compute(cc);
       post_modify(ir, modify);
       return;
     }
@@ -129,7 +131,7 @@ void Core::execute_form(const Decoded& d) {
       // With ELSE: true -> branch only, false -> compute only; without: true -> both.
       const bool c = condition(d.cond);
       const bool do_compute = d.else_branch ? !c : c;
-      if (do_compute) execute_compute(s_, d.compute);
+      if (do_compute) run_compute(cc);
       if (!c) return;
       if (d.form == Form::Type11Return) {
         do_return(d.rti != 0, d.db != 0);
@@ -162,13 +164,15 @@ void Core::execute_form(const Decoded& d) {
       note_dag_use(d.dm_i, d.dm_m);
       const uint32_t a = dag_address(d.dm_i, m_value(d.dm_m), false, true);
       uint64_t v = 0;
+      begin_data();
       if (d.dm_write) {
         mem_write(a, false, s_.r[d.dm_dreg], d.dm_dreg);
       } else {
         v = mem_read(a, false, false, d.dm_dreg);
       }
-      execute_compute(s_, d.compute);
-      if (!d.dm_write) s_.r[d.dm_dreg] = v;
+      run_compute(cc);
+      if (!d.dm_write) load_dreg(d.dm_dreg, v);
+      end_data(pc);
       return;
     }
     case Form::Type12LoopImm:
@@ -201,16 +205,19 @@ void Core::execute_form(const Decoded& d) {
         a = dag_address(ir, int32_t(d.imm), true, false);
       }
       const bool px48 = pm && d.ureg == UREG_PX;
+      begin_data();
       if (d.d) {
         mem_write(a, pm, px48 ? s_.px : read_ureg(d.ureg), d.ureg);
       } else {
         const uint64_t v = mem_read(a, pm, px48, d.ureg);
         if (px48) {
           s_.px = v;
+          declare(UREG_PX);
         } else {
           write_ureg(d.ureg, v);
         }
       }
+      end_data(pc);
       return;
     }
     case Form::Type16ImmToMem: {
@@ -218,7 +225,9 @@ void Core::execute_form(const Decoded& d) {
       const int ir = pm ? 8 + d.i : d.i, mr = pm ? 8 + d.m : d.m;
       note_dag_use(ir, mr);
       const uint32_t a = dag_address(ir, m_value(mr), false, true);
+      begin_data();
       mem_write(a, pm, uint64_t(uint32_t(d.imm)) << 8, NOT_A_DREG);
+      end_data(pc);
       return;
     }
     case Form::Type17ImmToUreg:
@@ -252,7 +261,7 @@ void Core::execute_form(const Decoded& d) {
       if (d.bitrev) {  // BITREV(I, imm): I = bit-reversed (I + imm)
         const int bits = ir >= 8 ? 24 : 32;
         const uint32_t sum = s_.dag.i[ir] + uint32_t(d.imm);
-        s_.dag.i[ir] = reverse_bits(ir >= 8 ? sum & 0xFFFFFFu : sum, bits);
+        s_.dag.i[ir] = bit_reverse(ir >= 8 ? sum & 0xFFFFFFu : sum, bits);
       } else {
         post_modify(ir, int32_t(d.imm));
       }
@@ -265,6 +274,7 @@ void Core::execute_form(const Decoded& d) {
       return;
     case Form::Type22Idle:
       idle_ = true;
+      attention();
       return;
     default:
       fail("instruction form not executable", 0);
@@ -280,10 +290,127 @@ void Core::jump_modifiers(const Decoded& d) {
     pop_loop();
   }
   if (d.ci && s_.imaskp) {
+    attention();
     const int bit = __builtin_ctz(s_.imaskp);
     s_.imaskp &= ~(1u << bit);
     if (irq::PUSHES_STATUS & (1u << bit)) pop_status();
   }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The interpreter loop (kept with execute_form so that both inline into run()).
+
+[[gnu::always_inline]] inline void Core::step() {
+  const uint32_t pc = s_.pc;
+  const Slot& slot = decoded(pc);
+  next_pc_ = pc + 1;
+  extra_ = 0;
+  if (pc == loop_test_pc_) {
+    const LoopEntry& e = s_.loop_stack[s_.loop_sp - 1];
+    loop_cond_ = e.type == 0 && condition(e.term);  // flags as seen by e-2
+  }
+  execute_form(slot.d, slot.cc);
+  if (__builtin_expect((delay_count_ | bank_delay_) != 0, 0)) {
+    if (bank_delay_ && --bank_delay_ == 0) apply_banks(pending_banks_);
+    if (delay_count_ && --delay_count_ == 0) {
+      next_pc_ = delay_target_;
+      if (s_.irptl & s_.imask) attention();  // held off during the slots
+    } else if (!delay_count_ && pc - loop_test_pc_ <= loop_end_pc_ - loop_test_pc_ &&
+               next_pc_ == pc + 1) {
+      loop_end_checks(pc);
+    }
+  } else if (pc - loop_test_pc_ <= loop_end_pc_ - loop_test_pc_ && next_pc_ == pc + 1) {
+    // pc within [e-2, e] of the top loop (shorter loops: test and end coincide)
+    loop_end_checks(pc);
+  }
+  s_.pc = next_pc_;
+  cycle_ += timing::BASE_CYCLES + extra_;
+  ++instret_;
+}
+
+void Core::hold_interrupts() {
+  // Called while instruction number instret_ executes: recognition resumes at the boundary
+  // after the next SYSREG_EFFECT_LATENCY instructions.
+  hold_until_ = instret_ + 1 + timing::SYSREG_EFFECT_LATENCY;
+  if (s_.irptl & s_.imask) attention();
+}
+
+void Core::traced_step() {
+  const State before = s_;
+  const uint64_t at = cycle_;
+  const uint32_t pc = s_.pc;
+  mem_log_.clear();
+  declared_.clear();
+  compute_ran_ = false;
+  step();
+  if (compute_ran_) {
+    compute_destinations(slot_for(pc).d.compute, declared_);
+  }
+  emit_commit(before, pc, word_at(pc), at, -1);
+}
+
+// The slow path at an instruction boundary: events, interrupt recognition, IDLE. Returns false
+// when the core sits in IDLE and nothing internal can wake it.
+bool Core::service(uint64_t limit) {
+  if (external_stop_) {  // the previous instruction accessed the external port
+    external_stop_ = false;
+    attention();  // look at events again when run() is called next
+    return false;
+  }
+  attention_ = false;
+  if (cycle_ >= real_next_event_) {
+    process_events();
+  } else {
+    next_event_ = real_next_event_;
+  }
+  if (instret_ < hold_until_) {  // right after a system-register write: no recognition
+    if (s_.irptl & s_.imask) attention();
+  } else if (s_.irptl & s_.imask) {
+    const int irq = acceptable_interrupt();
+    if (irq >= 0) {
+      take_interrupt(irq);
+      return true;
+    }
+  }
+  if (idle_) {
+    attention_ = false;
+    recompute_next_event();
+    if (real_next_event_ == UINT64_MAX) return false;
+    cycle_ = real_next_event_ < limit ? real_next_event_ : limit;
+    return true;
+  }
+  if (hook_) {
+    traced_step();
+  } else {
+    step();
+  }
+  return true;
+}
+
+uint64_t Core::run(uint64_t max_cycles) {
+  const uint64_t start = cycle_;
+  const uint64_t limit = max_cycles > UINT64_MAX - start ? UINT64_MAX : start + max_cycles;
+  if (halted_) return 0;
+  external_stop_ = false;
+  attention();  // the state may have been changed from outside since the last run
+  if (hook_) {
+    while (cycle_ < limit) {
+      if (cycle_ >= next_event_) {
+        if (!service(limit)) break;
+      } else {
+        traced_step();
+      }
+    }
+  } else {
+    while (cycle_ < limit) {
+      if (__builtin_expect(cycle_ >= next_event_, 0)) {
+        if (!service(limit)) break;
+      } else {
+        step();
+      }
+    }
+  }
+  return cycle_ - start;
 }
 
 }  // namespace bdda::sharc::iss
