@@ -92,6 +92,44 @@ TEST(FpgaBoardErrors, FullSampleRingIsAnOverflow) {
   EXPECT_EQ(first_divergence(prefix, trace_from(r.samples)), "");
 }
 
+// The host publishes a DP_BLK_WR more than a ring ahead of DP_BLK_RD after 400 blocks (its
+// fault injection, once motion runs at 4 blocks per tick): DP_E_BLOCK_STREAM, and the samples
+// before it are the golden ones.
+TEST(FpgaBoardErrors, MalformedBlockStreamIsRejected) {
+  const Point start = {0, 0, 0};
+  const std::vector<Point> ends = x_steps(1000);
+  FpgaBoardConfig config;
+  config.host.corrupt_block_counter_after = 400;
+  const FpgaBoardRun r = run_fpga_board(config, motion_from(start, ends, 400, 4), limit_for(300));
+  EXPECT_EQ(r.host.stop, HostStop::dsp_error) << r.host.detail;
+  EXPECT_EQ(r.host.dsp_error, DP_E_BLOCK_STREAM);
+  const Trace golden = run_buffered_dda(points_program(start, ends), 400, 16);
+  ASSERT_FALSE(r.samples.empty());
+  ASSERT_LT(r.samples.size(), golden.samples.size());
+  Trace prefix;
+  prefix.samples.assign(golden.samples.begin(), golden.samples.begin() + r.samples.size());
+  EXPECT_EQ(first_divergence(prefix, trace_from(r.samples)), "");
+}
+
+// A host that stops taking samples after 10: the FPGA fills the 256 slots and refuses the next
+// sample (DP_TICKS = 266 samples produced; the host's trace holds the first 10, golden).
+TEST(FpgaBoardErrors, HostThatStopsDrainingOverflowsTheSampleRing) {
+  const Point start = {0, 0, 0};
+  std::vector<Point> ends;
+  for (int i = 1; i <= 400; ++i) ends.push_back({1000 * i, 0, 0});
+  FpgaBoardConfig config;
+  config.host.stop_draining_after = 10;
+  const FpgaBoardRun r = run_fpga_board(config, motion_from(start, ends, 200, 4), limit_for(400));
+  EXPECT_EQ(r.host.stop, HostStop::dsp_error) << r.host.detail;
+  EXPECT_EQ(r.host.dsp_error, DP_E_SAMPLE_OVERFLOW);
+  EXPECT_EQ(r.host.dsp_ticks, 256u + 10u);
+  ASSERT_EQ(r.samples.size(), 10u);
+  const Trace golden = run_buffered_dda(points_program(start, ends), 200, 16);
+  Trace prefix;
+  prefix.samples.assign(golden.samples.begin(), golden.samples.begin() + 10);
+  EXPECT_EQ(first_divergence(prefix, trace_from(r.samples)), "");
+}
+
 TEST(FpgaBoardErrors, AbortStopsTheMotion) {
   const Point start = {0, 0, 0};
   MotionProgram motion = motion_from(start, x_steps(1000), 400, 4);
