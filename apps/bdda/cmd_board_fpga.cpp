@@ -1,7 +1,10 @@
 // The FPGA variant of `bdda board` (selected by --fpga in cmd_board.cpp): the same host and DPRAM
-// protocol, the verilated RTL behind its SRAM port controller in the DSP's place.
+// protocol, the verilated RTL behind its SRAM port controller in the DSP's place. Also the
+// "FPGA board (SystemC)" path of `bdda paper`.
 #include <cmath>
 #include <iostream>
+#include <sstream>
+#include <string>
 
 #include "bdda/error.h"
 #include "bdda/golden/analysis.h"
@@ -9,19 +12,15 @@
 #include "bdda/golden/methods.h"
 #include "bdda/golden/trace.h"
 #include "board_fpga.h"
+#include "board_job.h"
 #include "command.h"
 #include "dpram_protocol.h"
 #include "fpga/fpga_board.h"
+#include "paper_paths.h"
 
 namespace bdda::cli {
 
 namespace {
-
-bdda::Trace to_trace(const std::vector<bdda::sc::HostSample>& samples) {
-  bdda::Trace t;
-  for (const auto& s : samples) t.samples.push_back({s.t, {s.x, s.y, s.z}, s.v});
-  return t;
-}
 
 std::string verdict(const bdda::sc::FpgaBoardRun& r) {
   if (r.host.stop == bdda::sc::HostStop::running)
@@ -35,6 +34,54 @@ std::string verdict(const bdda::sc::FpgaBoardRun& r) {
   if (r.host.dsp_error != DP_E_NONE) s += " (arg " + std::to_string(r.host.dsp_error_arg) + ")";
   return s;
 }
+
+bdda::sc::MotionProgram motion_program(const Program& program, std::int32_t feed, int taps) {
+  const BlockPlan plan = plan_blocks(program);
+  bdda::sc::MotionProgram m;
+  m.start = {plan.start[0], plan.start[1], plan.start[2]};
+  for (const auto& b : plan.blocks) m.blocks.push_back({b[0], b[1], b[2]});
+  m.feed = static_cast<std::uint16_t>(feed);
+  m.taps_log2 = static_cast<std::uint16_t>(taps_log2(taps));
+  return m;
+}
+
+// Generous: the golden number of ticks, twice, plus boot and filling.
+sc_core::sc_time time_limit(const bdda::sc::FpgaBoardConfig& config, std::size_t golden_ticks) {
+  return config.timer_period * (2.0 * static_cast<double>(golden_ticks) + 1000) +
+         sc_core::sc_time(1, sc_core::SC_SEC);
+}
+
+// The "FPGA board (SystemC)" column of `bdda paper` (50 MHz, 2 ms): each run in a child process,
+// since SystemC elaborates once per process.
+std::string paper_run(const Program& program, std::int32_t feed, int taps, const std::string& fst) {
+  return in_child([&] {
+    bdda::sc::FpgaBoardConfig config;
+    config.fst_file = fst;
+    const auto golden_ticks = run_buffered_dda(program, feed, taps).samples.size();
+    const auto r = bdda::sc::run_fpga_board(config, motion_program(program, feed, taps),
+                                            time_limit(config, golden_ticks));
+    std::ostringstream out;
+    out << r.cycles << " clocks (" << r.evaluated_cycles << " evaluated), " << r.fpga_accesses
+        << " DPRAM accesses, " << r.host.underruns << " underruns, "
+        << std::to_string(r.host_seconds).substr(0, 5) << " s"
+        << (r.host.stop != bdda::sc::HostStop::done ? "; " + verdict(r) : std::string()) << "\n";
+    write_trace_csv(out, to_trace(r.samples));
+    return out.str();
+  });
+}
+
+PaperPath paper_path({"FPGA board (SystemC)",
+                      [](const Program& program, std::int32_t feed, int taps, std::string* notes) {
+                        const std::string text = paper_run(program, feed, taps, "");
+                        const auto eol = text.find('\n');
+                        if (notes) *notes = text.substr(0, eol);
+                        std::istringstream csv(eol == std::string::npos ? std::string()
+                                                                        : text.substr(eol + 1));
+                        return read_trace_csv(csv, "FPGA board trace");
+                      },
+                      [](const Program& program, std::int32_t feed, int taps,
+                         const std::string& path) { paper_run(program, feed, taps, path); },
+                      "fst", "open with `gtkwave FILE waves/fpga_board.gtkw`"});
 
 }  // namespace
 
@@ -59,16 +106,8 @@ void run_fpga_board_command(const MotionOptions& motion, double clock_mhz, const
 
   config.fst_file = fst;
   config.timer_period = sc_core::sc_time(std::round(job.dt_ms * 1e9), sc_core::SC_PS);
-  const BlockPlan plan = plan_blocks(job.program);
-  bdda::sc::MotionProgram program;
-  program.start = {plan.start[0], plan.start[1], plan.start[2]};
-  for (const auto& b : plan.blocks) program.blocks.push_back({b[0], b[1], b[2]});
-  program.feed = static_cast<std::uint16_t>(job.feed);
-  program.taps_log2 = static_cast<std::uint16_t>(taps_log2(job.taps));
-  // Generous: the golden number of ticks, twice, plus boot and filling.
-  const sc_core::sc_time limit =
-      config.timer_period * (2.0 * static_cast<double>(golden.samples.size()) + 1000) +
-      sc_core::sc_time(1, sc_core::SC_SEC);
+  const bdda::sc::MotionProgram program = motion_program(job.program, job.feed, job.taps);
+  const sc_core::sc_time limit = time_limit(config, golden.samples.size());
 
   const auto r = bdda::sc::run_fpga_board(config, program, limit);
   Trace trace = to_trace(r.samples);
