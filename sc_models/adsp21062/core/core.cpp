@@ -48,11 +48,7 @@ void Core::reset() {
 // ---------------------------------------------------------------------------------------------
 // Memory
 
-void Core::invalidate_overlapping(int block, uint32_t index32) {
-  // Normal words of group g (4096 words) overlap 48-bit groups 2(g/3) and 2(g/3)+1: nothing to
-  // do unless one of those holds decoded instructions.
-  const uint32_t pair = (index32 >> 12) / 3;
-  if (!((decoded_groups_[block] >> (2 * pair)) & 3u)) return;
+void Core::invalidate_decoded(int block, uint32_t index32) {
   uint32_t w[2];
   const int n = mem_.overlapping48(index32, w);
   for (int k = 0; k < n; ++k) invalidate_slot(block * addr::BLOCK_INSTRUCTIONS + w[k]);
@@ -354,6 +350,10 @@ void Core::write_mode1(uint32_t v) {
 
 void Core::apply_banks(uint32_t m) {
   const uint32_t diff = (banks_mode1_ ^ m) & mode1::BANK_SELECTS;
+  if (!diff) {
+    banks_mode1_ = m;
+    return;
+  }
   auto swap_r = [&](int from) {
     for (int k = from; k < from + 8; ++k) std::swap(s_.r[k], s_.r_alt[k]);
   };
@@ -455,8 +455,10 @@ void Core::set_flag_input(int flag, bool level) {
 
 void Core::recompute_next_event() {
   uint64_t next = timer_on_ ? timer_zero_ + 1 : UINT64_MAX;
-  for (uint64_t at : pin_latch_at_)
-    if (at && at < next) next = at;
+  if (pin_latch_at_[0] | pin_latch_at_[1] | pin_latch_at_[2] | pin_latch_at_[3]) {
+    for (uint64_t at : pin_latch_at_)
+      if (at && at < next) next = at;
+  }
   real_next_event_ = next;
   next_event_ = attention_ ? 0 : next;
 }
@@ -466,15 +468,18 @@ void Core::process_events() {
     latch(irq::TMZHI);
     latch(irq::TMZLI);
     const uint64_t period = uint64_t(s_.timer.tperiod) + timing::TIMER_RELOAD_CYCLES;
-    const uint64_t k = (cycle_ - 1 - timer_zero_) / period;  // whole periods skipped (IDLE)
+    const uint64_t late = cycle_ - 1 - timer_zero_;
+    const uint64_t k = late < period ? 0 : late / period;  // whole periods skipped (IDLE)
     timer_prev_zero_ = timer_zero_ + k * period;
     timer_zero_ = timer_prev_zero_ + period;
   }
   static constexpr int pin_bit[4] = {irq::IRQ0I, irq::IRQ1I, irq::IRQ2I, irq::VIRPTI};
-  for (int p = 0; p < 4; ++p) {
-    if (pin_latch_at_[p] && cycle_ >= pin_latch_at_[p]) {
-      latch(pin_bit[p]);
-      pin_latch_at_[p] = 0;
+  if (pin_latch_at_[0] | pin_latch_at_[1] | pin_latch_at_[2] | pin_latch_at_[3]) {
+    for (int p = 0; p < 4; ++p) {
+      if (pin_latch_at_[p] && cycle_ >= pin_latch_at_[p]) {
+        latch(pin_bit[p]);
+        pin_latch_at_[p] = 0;
+      }
     }
   }
   recompute_next_event();
@@ -634,18 +639,7 @@ void Core::stack_ops(unsigned bits) {
 
 void Core::do_return(bool rti, bool delayed) {
   const uint32_t target = pop_pc();
-  if (rti && s_.imaskp) {
-    const int bit = __builtin_ctz(s_.imaskp);
-    s_.imaskp &= ~(1u << bit);
-    if (irq::PUSHES_STATUS & (1u << bit)) pop_status();
-    // A level-sensitive IRQ pin that is still asserted latches again.
-    static constexpr int pin_of_bit[9] = {-1, -1, -1, -1, -1, -1, 2, 1, 0};
-    if (bit >= irq::IRQ2I && bit <= irq::IRQ0I) {
-      const int pin = pin_of_bit[bit];
-      if (pin_level_[pin] && !((s_.mode2 >> pin) & 1)) raise_irq(pin);
-    }
-    hold_interrupts();
-  }
+  if (rti && s_.imaskp) end_interrupt();
   if (delayed) {
     delay_target_ = target;
     delay_count_ = int(timing::DELAY_SLOTS) + 1;
@@ -653,6 +647,20 @@ void Core::do_return(bool rti, bool delayed) {
     next_pc_ = target;
     charge_branch_abort();
   }
+}
+
+// RTI: the interrupt in service (lowest IMASKP bit) ends.
+void Core::end_interrupt() {
+  const int bit = __builtin_ctz(s_.imaskp);
+  s_.imaskp &= ~(1u << bit);
+  if (irq::PUSHES_STATUS & (1u << bit)) pop_status();
+  // A level-sensitive IRQ pin that is still asserted latches again.
+  static constexpr int pin_of_bit[9] = {-1, -1, -1, -1, -1, -1, 2, 1, 0};
+  if (bit >= irq::IRQ2I && bit <= irq::IRQ0I) {
+    const int pin = pin_of_bit[bit];
+    if (pin_level_[pin] && !((s_.mode2 >> pin) & 1)) raise_irq(pin);
+  }
+  hold_interrupts();
 }
 
 // ---------------------------------------------------------------------------------------------

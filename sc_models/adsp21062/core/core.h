@@ -177,7 +177,13 @@ class Core {
   void fill(Slot& slot, uint32_t index);
   uint64_t word_at(uint32_t pc) const;
   const Slot& slot_for(uint32_t pc) const;
-  void invalidate_overlapping(int block, uint32_t index32);
+  // Normal words of group g (4096 words) overlap 48-bit groups 2(g/3) and 2(g/3)+1: nothing to
+  // do unless one of those holds decoded instructions (checked inline: every data write).
+  void invalidate_overlapping(int block, uint32_t index32) {
+    const uint32_t pair = (index32 >> 12) / 3;
+    if ((decoded_groups_[block] >> (2 * pair)) & 3u) invalidate_decoded(block, index32);
+  }
+  void invalidate_decoded(int block, uint32_t index32);
   void invalidate_slot(uint32_t index) { slots_[index].filled = slots_[index].ready = false; }
 
   // Execution of one instruction; see core.cpp.
@@ -205,6 +211,7 @@ class Core {
   // Sequencer.
   void branch(uint32_t target, bool delayed, bool is_call, uint32_t pc);
   void do_return(bool rti, bool delayed);
+  [[gnu::noinline]] void end_interrupt();
   void start_loop(uint32_t end, unsigned term, uint32_t count, bool counter);
   void loop_end_checks(uint32_t pc);
   void refresh_loop_cache();

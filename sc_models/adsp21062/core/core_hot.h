@@ -248,50 +248,25 @@ inline void Core::charge_memory_conflicts(uint32_t pc) {
 }
 
 inline bool Core::condition_slow(unsigned code) const {
+  // Condition codes 0-13 (sharc.md §2) read ASTAT; all but LT and LE are one ASTAT bit, found
+  // by table instead of a switch (an indirect jump on every conditional instruction).
+  static constexpr uint8_t kAstatBit[16] = {0, 0, 0, 3, 1, 7, 6, 11, 12, 19, 20, 21, 22, 18, 0, 0};
+  static_assert(astat::AZ == 1u << 0 && astat::AC == 1u << 3 && astat::AV == 1u << 1 &&
+                    astat::MV == 1u << 7 && astat::MN == 1u << 6 && astat::SV == 1u << 11 &&
+                    astat::SZ == 1u << 12 && astat::FLG0 == 1u << 19 && astat::BTF == 1u << 18,
+                "kAstatBit follows the ASTAT layout");
   const uint32_t a = s_.astat;
+  const unsigned c = code & 0xF;
   bool t;
-  switch (code & 0xF) {
-    case 0:
-      t = a & astat::AZ;
-      break;
-    case 1:
-      t = !(a & astat::AZ) && (a & astat::AN);
-      break;
-    case 2:
-      t = (a & astat::AZ) || (a & astat::AN);
-      break;
-    case 3:
-      t = a & astat::AC;
-      break;
-    case 4:
-      t = a & astat::AV;
-      break;
-    case 5:
-      t = a & astat::MV;
-      break;
-    case 6:
-      t = a & astat::MN;
-      break;
-    case 7:
-      t = a & astat::SV;
-      break;
-    case 8:
-      t = a & astat::SZ;
-      break;
-    case 9:
-    case 10:
-    case 11:
-    case 12:
-      t = (a >> (19 + (code & 0xF) - 9)) & 1;
-      break;
-    case 13:
-      t = a & astat::BTF;
-      break;
-    case 14:
-      t = false;
-      break;  // BM: single-processor system, never bus master
-    default:  // 15 = NOT LCE, 31 = TRUE
-      return code == 31 ? true : s_.curlcntr() != 1;
+  if (c == 15) return code == 31 ? true : s_.curlcntr() != 1;  // 15 = NOT LCE, 31 = TRUE
+  if (c == 1) {                                                // LT: not zero and negative
+    t = !(a & astat::AZ) && (a & astat::AN);
+  } else if (c == 2) {  // LE: zero or negative
+    t = (a & astat::AZ) || (a & astat::AN);
+  } else if (c == 14) {  // BM: single-processor system, never bus master
+    t = false;
+  } else {
+    t = (a >> kAstatBit[c]) & 1;
   }
   return code >= 16 ? !t : t;
 }

@@ -368,6 +368,10 @@ bool Core::service(uint64_t limit) {
   } else if (s_.irptl & s_.imask) {
     const int irq = acceptable_interrupt();
     if (irq >= 0) {
+      // The latches just taken need no second look: enter_interrupt() asks for one again if
+      // another interrupt is still pending (saves a service() call per interrupt).
+      attention_ = false;
+      next_event_ = real_next_event_;
       take_interrupt(irq);
       return true;
     }
