@@ -271,6 +271,13 @@ inline bool Core::condition_slow(unsigned code) const {
   return code >= 16 ? !t : t;
 }
 
+inline void Core::hold_interrupts() {
+  // Called while instruction number instret_ executes: recognition resumes at the boundary
+  // after the next SYSREG_EFFECT_LATENCY instructions.
+  hold_until_ = instret_ + 1 + timing::SYSREG_EFFECT_LATENCY;
+  if (s_.irptl & s_.imask) attention();
+}
+
 inline void Core::branch(uint32_t target, bool delayed, bool is_call, uint32_t pc) {
   // CALL pushes n+1, CALL (DB) n+3 (sharc.md §6.3, [U-3-11]).
   if (is_call) push_pc(delayed ? pc + 3 : pc + 1);

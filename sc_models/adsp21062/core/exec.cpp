@@ -328,13 +328,6 @@ void Core::jump_modifiers(const Decoded& d) {
   ++instret_;
 }
 
-void Core::hold_interrupts() {
-  // Called while instruction number instret_ executes: recognition resumes at the boundary
-  // after the next SYSREG_EFFECT_LATENCY instructions.
-  hold_until_ = instret_ + 1 + timing::SYSREG_EFFECT_LATENCY;
-  if (s_.irptl & s_.imask) attention();
-}
-
 void Core::traced_step() {
   const State before = s_;
   const uint64_t at = cycle_;
