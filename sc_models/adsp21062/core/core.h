@@ -244,7 +244,10 @@ class Core {
     next_event_ = 0;
   }
   void hold_interrupts();
-  bool service(uint64_t limit);
+  // What run() does after service(): stop, look again (time passed or an interrupt was
+  // entered), or execute the next instruction.
+  enum class Service { Stop, Again, Step };
+  Service service(uint64_t limit);
   void traced_step();
   uint32_t fetch_address_during(uint32_t pc) const;
 

@@ -344,11 +344,11 @@ void Core::traced_step() {
 
 // The slow path at an instruction boundary: events, interrupt recognition, IDLE. Returns false
 // when the core sits in IDLE and nothing internal can wake it.
-bool Core::service(uint64_t limit) {
+Core::Service Core::service(uint64_t limit) {
   if (external_stop_) {  // the previous instruction accessed the external port
     external_stop_ = false;
     attention();  // look at events again when run() is called next
-    return false;
+    return Service::Stop;
   }
   attention_ = false;
   if (cycle_ >= real_next_event_) {
@@ -366,22 +366,17 @@ bool Core::service(uint64_t limit) {
       attention_ = false;
       next_event_ = real_next_event_;
       take_interrupt(irq);
-      return true;
+      return Service::Again;
     }
   }
   if (idle_) {
     attention_ = false;
     recompute_next_event();
-    if (real_next_event_ == UINT64_MAX) return false;
+    if (real_next_event_ == UINT64_MAX) return Service::Stop;
     cycle_ = real_next_event_ < limit ? real_next_event_ : limit;
-    return true;
+    return Service::Again;
   }
-  if (hook_) {
-    traced_step();
-  } else {
-    step();
-  }
-  return true;
+  return Service::Step;
 }
 
 uint64_t Core::run(uint64_t max_cycles) {
@@ -393,18 +388,20 @@ uint64_t Core::run(uint64_t max_cycles) {
   if (hook_) {
     while (cycle_ < limit) {
       if (cycle_ >= next_event_) {
-        if (!service(limit)) break;
-      } else {
-        traced_step();
+        const Service r = service(limit);
+        if (r == Service::Stop) break;
+        if (r == Service::Again) continue;
       }
+      traced_step();
     }
   } else {
     while (cycle_ < limit) {
       if (__builtin_expect(cycle_ >= next_event_, 0)) {
-        if (!service(limit)) break;
-      } else {
-        step();
+        const Service r = service(limit);
+        if (r == Service::Stop) break;
+        if (r == Service::Again) continue;
       }
+      step();
     }
   }
   return cycle_ - start;
