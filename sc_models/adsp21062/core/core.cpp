@@ -567,7 +567,11 @@ void Core::pop_status() {
   s_.astat = e.astat;
   s_.mode1 = e.mode1;
   bank_delay_ = 0;
-  apply_banks(e.mode1);
+  if ((banks_mode1_ ^ e.mode1) & mode1::BANK_SELECTS) {
+    apply_banks(e.mode1);
+  } else {
+    banks_mode1_ = e.mode1;  // no bank changes (the usual RTI)
+  }
   update_stack_flags();
 }
 
