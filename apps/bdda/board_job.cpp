@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "bdda/error.h"
+#include "bdda/golden/analysis.h"
 #include "bdda/golden/feed_filter.h"
 #include "bdda/golden/methods.h"
 #include "bdda/sharc/assembler.h"
@@ -45,15 +46,24 @@ BoardJob make_job(const Program& program, std::int32_t feed, int taps, double dt
   // sc_time has 1 ps resolution: the clock period is rounded to whole picoseconds.
   j.config.dsp_clock = sc_core::sc_time(std::round(1e6 / clock_mhz), sc_core::SC_PS);
   j.config.timer_period = sc_core::sc_time(std::round(dt_ms * 1e9), sc_core::SC_PS);
-  const auto plan = plan_blocks(program);
-  j.program.start = {plan.start[0], plan.start[1], plan.start[2]};
-  for (const auto& b : plan.blocks) j.program.blocks.push_back({b[0], b[1], b[2]});
-  j.program.feed = static_cast<std::uint16_t>(feed);
-  j.program.taps_log2 = static_cast<std::uint16_t>(taps_log2(taps));
-  // Generous: the golden number of ticks, twice, plus boot and filling.
-  j.limit = j.config.timer_period * (2.0 * static_cast<double>(expected_ticks) + 1000) +
-            sc_core::sc_time(1, sc_core::SC_SEC);
+  j.program = motion_program(program, feed, taps);
+  j.limit = time_limit(j.config.timer_period, expected_ticks);
   return j;
+}
+
+sc::MotionProgram motion_program(const Program& program, std::int32_t feed, int taps) {
+  const auto plan = plan_blocks(program);
+  sc::MotionProgram m;
+  m.start = {plan.start[0], plan.start[1], plan.start[2]};
+  for (const auto& b : plan.blocks) m.blocks.push_back({b[0], b[1], b[2]});
+  m.feed = static_cast<std::uint16_t>(feed);
+  m.taps_log2 = static_cast<std::uint16_t>(taps_log2(taps));
+  return m;
+}
+
+sc_core::sc_time time_limit(sc_core::sc_time timer_period, std::size_t golden_ticks) {
+  return timer_period * (2.0 * static_cast<double>(golden_ticks) + 1000) +
+         sc_core::sc_time(1, sc_core::SC_SEC);
 }
 
 Trace to_trace(const std::vector<sc::HostSample>& samples) {
@@ -68,15 +78,65 @@ bool dsp_failed(const sc::BoardRun& r) {
 
 std::string dsp_verdict(const sc::BoardRun& r) {
   if (!r.dsp_error.empty()) return "ISS stopped: " + r.dsp_error;
-  if (r.host.stop == sc::HostStop::running)
-    return "the simulation reached its time limit (" + std::to_string(r.simulated_seconds) +
+  return host_verdict(r.host, r.simulated_seconds, "DSP");
+}
+
+std::string host_verdict(const sc::HostReport& host, double simulated_seconds, const char* device) {
+  if (host.stop == sc::HostStop::running)
+    return "the simulation reached its time limit (" + std::to_string(simulated_seconds) +
            " s) before the host finished";
-  std::string s = std::string("host: ") + sc::to_string(r.host.stop) + " (" + r.host.detail +
-                  "), DSP status " +
-                  dpram::to_string(static_cast<dpram::Status>(r.host.dsp_status)) + ", error " +
-                  dpram::to_string(static_cast<dpram::Error>(r.host.dsp_error));
-  if (r.host.dsp_error != DP_E_NONE) s += " (arg " + std::to_string(r.host.dsp_error_arg) + ")";
+  std::string s = std::string("host: ") + sc::to_string(host.stop) + " (" + host.detail + "), " +
+                  device + " status " +
+                  dpram::to_string(static_cast<dpram::Status>(host.dsp_status)) + ", error " +
+                  dpram::to_string(static_cast<dpram::Error>(host.dsp_error));
+  if (host.dsp_error != DP_E_NONE) s += " (arg " + std::to_string(host.dsp_error_arg) + ")";
   return s;
+}
+
+nlohmann::json board_summary(BoardSummaryInput in) {
+  nlohmann::json json;
+  if (in.divergence.empty()) {
+    in.trace.position = in.golden.position;
+    const auto errors = tick_errors(in.job.program, in.trace, in.job.feed);
+    json = summary_to_json(summarize(in.job.program, in.trace, errors, in.job.dt_ms));
+  } else {
+    json["points"] = in.job.program.points.size();
+    json["blocks"] = in.blocks;
+  }
+  json["method"] = in.method;
+  json["feed_blu_per_tick"] = in.job.feed;
+  json["taps"] = in.job.taps;
+  json["dt_ms"] = in.job.dt_ms;
+  json["clock_mhz"] = in.clock_mhz;
+  json["match"] = in.divergence.empty();
+  json["first_divergence"] =
+      in.divergence.empty() ? nlohmann::json(nullptr) : nlohmann::json(in.divergence);
+  json["dsp_status"] = dpram::to_string(static_cast<dpram::Status>(in.host.dsp_status));
+  json["dsp_error"] = dpram::to_string(static_cast<dpram::Error>(in.host.dsp_error));
+  json["dsp_error_code"] = in.host.dsp_error;
+  json["dsp_error_arg"] = in.host.dsp_error_arg;
+  json["host_stop"] = sc::to_string(in.host.stop);
+  json["host_detail"] = in.host.detail;
+  json["underruns"] = in.host.underruns;
+  json["ticks"] = in.host.dsp_ticks;     // ticks of motion the board counted (DP_TICKS)
+  json["timer_ticks"] = in.timer_ticks;  // expiries of the board timer, boot included
+  json["samples"] = in.samples;
+  json["blocks_sent"] = in.host.blocks_sent;
+  return json;
+}
+
+std::string note_and_trace(const std::string& note, const Trace& trace) {
+  std::ostringstream out;
+  out << note << "\n";
+  write_trace_csv(out, trace);
+  return out.str();
+}
+
+Trace parse_note_and_trace(const std::string& text, std::string* note, const std::string& name) {
+  const auto eol = text.find('\n');
+  if (note) *note = text.substr(0, eol);
+  std::istringstream csv(eol == std::string::npos ? std::string() : text.substr(eol + 1));
+  return read_trace_csv(csv, name);
 }
 
 std::string in_child(const std::function<std::string()>& work) {
@@ -113,20 +173,15 @@ std::string in_child(const std::function<std::string()>& work) {
 }
 
 Trace run_in_child(const BoardJob& job, const sharc::Image& image, std::string* notes) {
-  // The child sends back its note on the first line, then the trace CSV.
   const std::string text = in_child([&] {
     const auto r = sc::run_board(job.config, job.program, image, job.limit);
-    std::ostringstream out;
-    out << r.cycles << " cycles, " << r.instructions << " instructions, " << r.host.underruns
-        << " underruns, " << std::to_string(r.host_seconds).substr(0, 5) << " s"
-        << (dsp_failed(r) ? "; " + dsp_verdict(r) : std::string()) << "\n";
-    write_trace_csv(out, to_trace(r.samples));
-    return out.str();
+    std::ostringstream note;
+    note << r.cycles << " cycles, " << r.instructions << " instructions, " << r.host.underruns
+         << " underruns, " << std::to_string(r.host_seconds).substr(0, 5) << " s"
+         << (dsp_failed(r) ? "; " + dsp_verdict(r) : std::string());
+    return note_and_trace(note.str(), to_trace(r.samples));
   });
-  const auto eol = text.find('\n');
-  if (notes) *notes = text.substr(0, eol);
-  std::istringstream csv(eol == std::string::npos ? std::string() : text.substr(eol + 1));
-  return read_trace_csv(csv, "board trace");
+  return parse_note_and_trace(text, notes, "board trace");
 }
 
 }  // namespace bdda::cli

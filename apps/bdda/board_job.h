@@ -8,10 +8,13 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "bdda/golden/program.h"
 #include "bdda/golden/trace.h"
 #include "bdda/sharc/image.h"
 #include "board/board_run.h"
+#include "motion_options.h"
 
 namespace bdda::cli {
 
@@ -26,6 +29,11 @@ struct BoardJob {
   sc_core::sc_time limit;
 };
 
+// What the host sends for a program: P0, the blocks after contract §2 splitting, F and taps.
+sc::MotionProgram motion_program(const Program& program, std::int32_t feed, int taps);
+// A generous simulation limit: the golden number of ticks, twice, plus boot and filling.
+sc_core::sc_time time_limit(sc_core::sc_time timer_period, std::size_t golden_ticks);
+
 // The board for a program: clock, timer period, the host's blocks (contract §2 splitting), F
 // and taps; a time limit from the golden number of ticks.
 BoardJob make_job(const Program& program, std::int32_t feed, int taps, double dt_ms,
@@ -34,6 +42,25 @@ BoardJob make_job(const Program& program, std::int32_t feed, int taps, double dt
 Trace to_trace(const std::vector<sc::HostSample>& samples);
 bool dsp_failed(const sc::BoardRun& r);
 std::string dsp_verdict(const sc::BoardRun& r);
+// How the host's run ended, for a board whose controller is `device` ("DSP", "FPGA").
+std::string host_verdict(const sc::HostReport& host, double simulated_seconds, const char* device);
+
+// The summary both board variants write: the golden analysis of the trace when it equals the
+// golden one (the numbers of `bdda golden`), the job's settings, the match verdict and the
+// host's report; each variant adds its own counters.
+struct BoardSummaryInput {
+  const Job& job;
+  Trace trace;  // the host's
+  const Trace& golden;
+  std::string divergence;  // empty: equal
+  std::size_t blocks = 0;  // sent by the host's program
+  const sc::HostReport& host;
+  std::uint64_t timer_ticks = 0;
+  std::size_t samples = 0;
+  double clock_mhz = 0;
+  const char* method = "";
+};
+nlohmann::json board_summary(BoardSummaryInput in);
 
 // Runs `work` in a forked child and returns the text it produced; a child that throws or dies
 // becomes a std::runtime_error with its message.
@@ -41,5 +68,9 @@ std::string in_child(const std::function<std::string()>& work);
 
 // A board run in a child: the host's trace, and a one-line note (cycles, underruns, verdict).
 Trace run_in_child(const BoardJob& job, const sharc::Image& image, std::string* notes);
+
+// The text a child sends back for a paper column: a one-line note, then the trace CSV.
+std::string note_and_trace(const std::string& note, const Trace& trace);
+Trace parse_note_and_trace(const std::string& text, std::string* note, const std::string& name);
 
 }  // namespace bdda::cli

@@ -98,42 +98,15 @@ bdda::cli::Command reg("board", [](CLI::App& app) {
     const std::string divergence = bdda::first_divergence(golden, trace);
     bdda::write_trace_csv(args->motion.trace, trace);
     if (!args->motion.summary.empty()) {
-      nlohmann::json json;
-      if (divergence.empty()) {
-        trace.position = golden.position;
-        const auto errors = bdda::tick_errors(job.program, trace, job.feed);
-        json = bdda::cli::summary_to_json(bdda::summarize(job.program, trace, errors, job.dt_ms));
-      } else {
-        json["points"] = job.program.points.size();
-        json["blocks"] = board.program.blocks.size();
-        json["ticks"] = trace.samples.size();
-      }
-      json["method"] = "board";
-      json["feed_blu_per_tick"] = job.feed;
-      json["taps"] = job.taps;
-      json["dt_ms"] = job.dt_ms;
-      json["clock_mhz"] = args->clock_mhz;
-      json["match"] = divergence.empty();
-      json["first_divergence"] =
-          divergence.empty() ? nlohmann::json(nullptr) : nlohmann::json(divergence);
+      auto json = bdda::cli::board_summary({job, trace, golden, divergence,
+                                            board.program.blocks.size(), r.host, r.timer_ticks,
+                                            r.samples.size(), args->clock_mhz, "board"});
       json["cycles"] = r.cycles;
       json["instructions"] = r.instructions;
       json["host_seconds"] = r.host_seconds;
       json["simulated_seconds"] = r.simulated_seconds;
-      json["dsp_status"] =
-          bdda::dpram::to_string(static_cast<bdda::dpram::Status>(r.host.dsp_status));
-      json["dsp_error"] = bdda::dpram::to_string(static_cast<bdda::dpram::Error>(r.host.dsp_error));
-      json["dsp_error_code"] = r.host.dsp_error;
-      json["dsp_error_arg"] = r.host.dsp_error_arg;
       json["iss_error"] =
           r.dsp_error.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.dsp_error);
-      json["host_stop"] = bdda::sc::to_string(r.host.stop);
-      json["host_detail"] = r.host.detail;
-      json["underruns"] = r.host.underruns;
-      json["ticks"] = r.host.dsp_ticks;     // ticks of motion the DSP counted (DP_TICKS)
-      json["timer_ticks"] = r.timer_ticks;  // expiries of the board timer, boot included
-      json["samples"] = r.samples.size();
-      json["blocks_sent"] = r.host.blocks_sent;
       json["dsp_external_accesses"] = r.dsp_accesses;
       json["dsp_busy_stalls"] = r.dsp_busy_stalls;
       json["dsp_busy_unheld"] = r.dsp_busy_unheld;
