@@ -1,5 +1,5 @@
 # libFuzzer targets (docs/fuzzing.md). Configured only by the `fuzz` preset (BDDA_FUZZ=ON, clang):
-# it builds the libraries the targets need — golden model, SHARC toolchain, ISS core — with
+# it builds the libraries the targets need — base, golden model, SHARC toolchain, ISS core — with
 # -fsanitize=fuzzer-no-link,address,undefined and nothing else of the project (no SystemC, no
 # Verilator), so the normal gcc build is untouched.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
@@ -11,6 +11,7 @@ set(fuzz_flags -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-
 add_compile_options(-fsanitize=fuzzer-no-link ${fuzz_flags})
 add_link_options(${fuzz_flags})
 
+add_subdirectory(${PROJECT_SOURCE_DIR}/src/base ${CMAKE_BINARY_DIR}/base)
 add_subdirectory(${PROJECT_SOURCE_DIR}/src/io ${CMAKE_BINARY_DIR}/io)
 add_subdirectory(${PROJECT_SOURCE_DIR}/src/golden ${CMAKE_BINARY_DIR}/golden)
 add_subdirectory(${PROJECT_SOURCE_DIR}/src/sharc ${CMAKE_BINARY_DIR}/sharc)

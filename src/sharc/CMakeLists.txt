@@ -3,5 +3,5 @@ file(GLOB sharc_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(bdda_sharc STATIC ${sharc_sources})
 target_include_directories(bdda_sharc PUBLIC ${PROJECT_SOURCE_DIR}/include
                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bdda_sharc PUBLIC bdda_golden PRIVATE bdda_warnings)
+target_link_libraries(bdda_sharc PUBLIC bdda_base PRIVATE bdda_warnings)
 bdda_cli_link(bdda_sharc)
