@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <iostream>
 #include <sstream>
 
 #include "bdda/error.h"
@@ -20,6 +21,7 @@
 #include "bdda/io/output_file.h"
 #include "bdda/sharc/assembler.h"
 #include "bdda_firmware_paths.h"
+#include "command.h"
 #include "dpram_protocol.h"
 
 namespace bdda::cli {
@@ -88,12 +90,6 @@ void check_ring_budget(std::int32_t feed, int taps, double dt_ms) {
                         std::to_string(taps) + " taps (docs/contract.md §5)");
 }
 
-Trace to_trace(const std::vector<sc::HostSample>& samples) {
-  Trace t;
-  for (const auto& s : samples) t.samples.push_back({s.t, {s.x, s.y, s.z}, s.v});
-  return t;
-}
-
 bool dsp_failed(const sc::BoardRun& r) {
   return !r.dsp_error.empty() || r.host.stop != sc::HostStop::done || r.lost_timer_interrupts > 0;
 }
@@ -149,6 +145,25 @@ nlohmann::json board_summary(BoardSummaryInput in) {
   json["samples"] = in.samples;
   json["blocks_sent"] = in.host.blocks_sent;
   return json;
+}
+
+void finish_board_command(const MotionOptions& motion, const BoardFinish& run) {
+  const Trace trace = sc::to_trace(run.samples);
+  const std::string divergence = first_divergence(run.golden, trace);
+  write_trace_csv(motion.trace, trace);
+  if (!motion.summary.empty()) {
+    auto json = board_summary({run.job, trace, run.golden, divergence, run.blocks, run.host,
+                               run.timer_ticks, run.samples.size(), run.clock_mhz, run.method});
+    for (const auto& [key, value] : run.extra.items()) json[key] = value;
+    write_json(motion.summary, json);
+  }
+  std::string failure = run.board_failure;
+  if (!divergence.empty())
+    failure += (failure.empty() ? "" : "; ") +
+               ("the board differs from the golden model: " + divergence) +
+               underrun_note(run.host.underruns);
+  if (!failure.empty()) std::cerr << run.command << ": error: " << failure << "\n";
+  exit_code() = failure.empty() ? 0 : 1;
 }
 
 std::string note_and_trace(const std::string& note, const Trace& trace) {

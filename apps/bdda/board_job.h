@@ -14,6 +14,7 @@
 #include "bdda/golden/trace.h"
 #include "bdda/sharc/image.h"
 #include "board/board_run.h"
+#include "host/host_trace.h"
 #include "motion_options.h"
 
 namespace bdda::cli {
@@ -45,7 +46,6 @@ BoardJob make_job(const Program& program, std::int32_t feed, int taps, double dt
 std::int32_t ring_feed_limit(int taps);
 void check_ring_budget(std::int32_t feed, int taps, double dt_ms);
 
-Trace to_trace(const std::vector<sc::HostSample>& samples);
 // The DSP did not finish cleanly: the ISS stopped, the host did not see DONE, or a timer
 // interrupt was lost (Adsp21062::lost_interrupts).
 bool dsp_failed(const sc::BoardRun& r);
@@ -72,6 +72,25 @@ struct BoardSummaryInput {
   const char* method = "";
 };
 nlohmann::json board_summary(BoardSummaryInput in);
+
+// The end of every `bdda board` run, DSP or FPGA: compares the host's samples with golden,
+// writes --trace and --summary (the common fields, then `extra`, the board's own counters),
+// prints one "error:" line naming what went wrong (`board_failure`: the board's verdict when it
+// did not finish, empty when it did; then the divergence) and sets the exit code.
+struct BoardFinish {
+  const char* command = "";  // "bdda board" or "bdda board --fpga"
+  const char* method = "";   // the summary's "method": "board" or "board-fpga"
+  const Job& job;
+  const Trace& golden;
+  const std::vector<sc::HostSample>& samples;
+  std::size_t blocks = 0;
+  const sc::HostReport& host;
+  std::uint64_t timer_ticks = 0;
+  double clock_mhz = 0;
+  nlohmann::json extra;
+  std::string board_failure;
+};
+void finish_board_command(const MotionOptions& motion, const BoardFinish& run);
 
 // Runs `work` in a forked child and returns the text it produced; a child that throws or dies
 // becomes a std::runtime_error with its message.

@@ -35,7 +35,7 @@ using bdda::cli::dsp_verdict;
 using bdda::cli::firmware_image;
 using bdda::cli::make_job;
 using bdda::cli::run_in_child;
-using bdda::cli::to_trace;
+using bdda::sc::to_trace;
 
 struct BoardArgs {
   bdda::cli::MotionOptions motion;
@@ -109,38 +109,24 @@ bdda::cli::Command reg("board", [](CLI::App& app) {
     }
     const auto r = bdda::sc::run_board(board.config, board.program, image, board.limit);
     if (vcd) vcd->commit_external();
-    bdda::Trace trace = to_trace(r.samples);
-    const std::string divergence = bdda::first_divergence(golden, trace);
-    bdda::write_trace_csv(args->motion.trace, trace);
-    if (!args->motion.summary.empty()) {
-      auto json = bdda::cli::board_summary({job, trace, golden, divergence,
-                                            board.program.blocks.size(), r.host, r.timer_ticks,
-                                            r.samples.size(), args->clock_mhz, "board"});
-      json["cycles"] = r.cycles;
-      json["instructions"] = r.instructions;
-      json["host_seconds"] = r.host_seconds;
-      json["simulated_seconds"] = r.simulated_seconds;
-      json["iss_error"] =
-          r.dsp_error.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.dsp_error);
-      json["dsp_external_accesses"] = r.dsp_accesses;
-      json["dsp_busy_stalls"] = r.dsp_busy_stalls;
-      json["dsp_busy_unheld"] = r.dsp_busy_unheld;
-      json["dpram_ordering_violations"] = r.ordering_violations;
-      json["lost_timer_interrupts"] = r.lost_timer_interrupts;
-      json["block_slots"] = r.block_slots;
-      json["sample_slots"] = r.sample_slots;
-      bdda::cli::write_json(args->motion.summary, json);
-    }
-    // One message, one "error:": what went wrong, the DSP's verdict and the divergence.
-    std::string failure;
-    if (dsp_failed(r)) failure = "the DSP did not finish: " + dsp_verdict(r);
-    if (!divergence.empty())
-      failure += (failure.empty() ? "" : "; ") +
-                 ("the board differs from the golden model: " + divergence) +
-                 bdda::cli::underrun_note(r.host.underruns);
-    if (!failure.empty()) std::cerr << "bdda board: error: " << failure << "\n";
-    const bool failed = !failure.empty();
-    bdda::cli::exit_code() = failed ? 1 : 0;
+    nlohmann::json extra;
+    extra["cycles"] = r.cycles;
+    extra["instructions"] = r.instructions;
+    extra["host_seconds"] = r.host_seconds;
+    extra["simulated_seconds"] = r.simulated_seconds;
+    extra["iss_error"] =
+        r.dsp_error.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.dsp_error);
+    extra["dsp_external_accesses"] = r.dsp_accesses;
+    extra["dsp_busy_stalls"] = r.dsp_busy_stalls;
+    extra["dsp_busy_unheld"] = r.dsp_busy_unheld;
+    extra["dpram_ordering_violations"] = r.ordering_violations;
+    extra["lost_timer_interrupts"] = r.lost_timer_interrupts;
+    extra["block_slots"] = r.block_slots;
+    extra["sample_slots"] = r.sample_slots;
+    bdda::cli::finish_board_command(
+        args->motion, {"bdda board", "board", job, golden, r.samples, board.program.blocks.size(),
+                       r.host, r.timer_ticks, args->clock_mhz, std::move(extra),
+                       dsp_failed(r) ? "the DSP did not finish: " + dsp_verdict(r) : ""});
   });
 });
 

@@ -80,33 +80,20 @@ void run_fpga_board_command(const MotionOptions& motion, double clock_mhz, const
   const sc_core::sc_time limit = time_limit(config.timer_period, golden.samples.size());
 
   const auto r = bdda::sc::run_fpga_board(config, program, limit);
-  Trace trace = to_trace(r.samples);
-  const std::string divergence = first_divergence(golden, trace);
-  write_trace_csv(motion.trace, trace);
-  if (!motion.summary.empty()) {
-    auto json = board_summary({job, trace, golden, divergence, program.blocks.size(), r.host,
-                               r.timer_ticks, r.samples.size(), clock_mhz, "board-fpga"});
-    json["cycles"] = r.cycles;
-    json["evaluated_cycles"] = r.evaluated_cycles;
-    json["host_seconds"] = r.host_seconds;
-    json["simulated_seconds"] = r.simulated_seconds;
-    json["fpga_dpram_accesses"] = r.fpga_accesses;
-    json["fpga_busy_stalls"] = r.fpga_busy_stalls;
-    json["dpram_short_holds"] = r.short_holds;
-    json["dpram_ordering_violations"] = r.ordering_violations;
-    write_json(motion.summary, json);
-  }
-  bool failed = false;
-  if (r.host.stop != bdda::sc::HostStop::done) {
-    std::cerr << "bdda board --fpga: the FPGA did not finish: " << verdict(r) << "\n";
-    failed = true;
-  }
-  if (!divergence.empty()) {
-    std::cerr << "bdda board --fpga: the board differs from the golden model: " << divergence
-              << "\n";
-    failed = true;
-  }
-  exit_code() = failed ? 1 : 0;
+  nlohmann::json extra;
+  extra["cycles"] = r.cycles;
+  extra["evaluated_cycles"] = r.evaluated_cycles;
+  extra["host_seconds"] = r.host_seconds;
+  extra["simulated_seconds"] = r.simulated_seconds;
+  extra["fpga_dpram_accesses"] = r.fpga_accesses;
+  extra["fpga_busy_stalls"] = r.fpga_busy_stalls;
+  extra["dpram_short_holds"] = r.short_holds;
+  extra["dpram_ordering_violations"] = r.ordering_violations;
+  finish_board_command(
+      motion,
+      {"bdda board --fpga", "board-fpga", job, golden, r.samples, program.blocks.size(), r.host,
+       r.timer_ticks, clock_mhz, std::move(extra),
+       r.host.stop != bdda::sc::HostStop::done ? "the FPGA did not finish: " + verdict(r) : ""});
 }
 
 }  // namespace bdda::cli

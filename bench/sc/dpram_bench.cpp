@@ -37,19 +37,11 @@ class DpramLoad : public sc_module {
  private:
   void transfer(tlm_utils::simple_initiator_socket<DpramLoad>& s, tlm::tlm_command cmd,
                 unsigned word, sc_time hold, sc_time& delay) {
-    unsigned char data[2] = {static_cast<unsigned char>(word), 0};
     tlm::tlm_generic_payload tx;
     DpramAccess timing;
     timing.hold = hold;
     timing.clock = hold;
-    tx.set_command(cmd);
-    tx.set_address(2ull * word);
-    tx.set_data_ptr(data);
-    tx.set_data_length(2);
-    tx.set_streaming_width(2);
-    tx.set_extension(&timing);
-    s->b_transport(tx, delay);
-    tx.clear_extension(&timing);
+    dpram_word_access(s, tx, cmd, 2ull * word, static_cast<uint16_t>(word & 0xFF), timing, delay);
     ++transactions;
   }
   void dsp_side() {

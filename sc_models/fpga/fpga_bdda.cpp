@@ -126,27 +126,18 @@ void FpgaBdda::bus_cycle() {
   // The chip's byte address of word w is 2w; the semaphore latches sit at 0x2000 + 2n.
   const uint64_t byte_address = sem ? 2ull * (Idt7024::kSemaphoreWord + (addr & 7u)) : 2ull * addr;
   const uint16_t out = top.sram_dq_out;
-  unsigned char data[2] = {static_cast<unsigned char>(out), static_cast<unsigned char>(out >> 8)};
   tlm::tlm_generic_payload tx;
   DpramAccess timing;
   timing.hold = clock_ * static_cast<double>(kStrobeClocks);
   timing.clock = clock_;
-  tx.set_command(write ? tlm::TLM_WRITE_COMMAND : tlm::TLM_READ_COMMAND);
-  tx.set_address(byte_address);
-  tx.set_data_ptr(data);
-  tx.set_data_length(2);
-  tx.set_streaming_width(2);
-  tx.set_byte_enable_ptr(nullptr);
-  tx.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
-  tx.set_extension(&timing);
   sc_time delay = SC_ZERO_TIME;
-  socket->b_transport(tx, delay);
-  tx.clear_extension(&timing);
+  const uint16_t value =
+      dpram_word_access(socket, tx, write ? tlm::TLM_WRITE_COMMAND : tlm::TLM_READ_COMMAND,
+                        byte_address, out, timing, delay);
   if (!tx.is_response_ok())
     SC_REPORT_ERROR("bdda/fpga", ("DPRAM access failed: " + tx.get_response_string()).c_str());
   ++accesses_;
   // FNV-1a over (start clock, address, direction, data) of every bus cycle.
-  const uint16_t value = static_cast<uint16_t>(data[0] | (data[1] << 8));
   for (const uint64_t v : {cycles_, byte_address, uint64_t{write}, uint64_t{value}}) {
     bus_digest_ ^= v;
     bus_digest_ *= 1099511628211ull;

@@ -53,29 +53,17 @@ Host::Host(sc_core::sc_module_name name, HostConfig config, MotionProgram progra
 }
 
 void Host::access(tlm::tlm_command cmd, unsigned word, uint16_t& value) {
-  unsigned char data[2] = {static_cast<unsigned char>(value),
-                           static_cast<unsigned char>(value >> 8)};
   DpramAccess timing;
   timing.hold = config_.isa_access;
   timing.clock = config_.isa_clock;
-  tx_.set_command(cmd);
-  tx_.set_address(2ull * word);
-  tx_.set_data_ptr(data);
-  tx_.set_data_length(2);
-  tx_.set_streaming_width(2);
-  tx_.set_byte_enable_ptr(nullptr);
-  tx_.set_dmi_allowed(false);
-  tx_.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
-  tx_.set_extension(&timing);
   sc_time delay = SC_ZERO_TIME;
-  socket->b_transport(tx_, delay);
-  tx_.clear_extension(&timing);
+  const uint16_t bus = dpram_word_access(socket, tx_, cmd, 2ull * word, value, timing, delay);
   if (tx_.is_response_error()) {
     SC_REPORT_ERROR(name(), ("DPRAM access failed: " + tx_.get_response_string()).c_str());
   }
   ++report_.accesses;
   report_.busy_time += timing.busy_wait;
-  value = static_cast<uint16_t>(data[0] | (data[1] << 8));
+  value = bus;
   wait(delay);
 }
 

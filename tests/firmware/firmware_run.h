@@ -23,6 +23,7 @@
 #include "bdda/golden/trace.h"
 #include "board/board_run.h"
 #include "dpram_protocol.h"
+#include "host/host_trace.h"
 
 namespace bdda::sc::fwtest {
 
@@ -83,12 +84,6 @@ inline Trace golden(const MotionProgram& p, std::size_t blocks) {
 }
 inline Trace golden(const MotionProgram& p) {
   return golden(p, p.blocks.size());
-}
-
-inline Trace to_trace(const std::vector<HostSample>& samples) {
-  Trace t;
-  for (const auto& s : samples) t.samples.push_back({s.t, {s.x, s.y, s.z}, s.v});
-  return t;
 }
 
 // Equal sample by sample; on failure names the first divergence (bdda::first_divergence).

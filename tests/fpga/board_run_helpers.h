@@ -11,6 +11,7 @@
 #include "bdda/golden/methods.h"
 #include "bdda/golden/trace.h"
 #include "fpga/fpga_board.h"
+#include "host/host_trace.h"
 
 namespace bdda::sc::test {
 
@@ -35,12 +36,6 @@ inline Program points_program(const Point& start, const std::vector<Point>& ends
   p.points.push_back(start);
   p.points.insert(p.points.end(), ends.begin(), ends.end());
   return p;
-}
-
-inline Trace trace_from(const std::vector<HostSample>& samples) {
-  Trace t;
-  for (const auto& s : samples) t.samples.push_back({s.t, {s.x, s.y, s.z}, s.v});
-  return t;
 }
 
 // Enough simulated time for `ticks` samples, boot and filling.

@@ -29,7 +29,7 @@ FpgaBoardRun expect_golden_run(const Program& program, std::int32_t feed, int ta
   EXPECT_EQ(r.host.underruns, 0);
   EXPECT_EQ(r.host.dsp_ticks, golden.samples.size());
   EXPECT_EQ(r.host.blocks_sent, motion.blocks.size());
-  EXPECT_EQ(first_divergence(golden, trace_from(r.samples)), "");
+  EXPECT_EQ(first_divergence(golden, to_trace(r.samples)), "");
   EXPECT_EQ(r.samples.size(), golden.samples.size());
   // The SRAM controller's cycles cover the chip's access time, in time order.
   EXPECT_EQ(r.short_holds, 0u);

@@ -43,7 +43,7 @@ TEST(FpgaBoardErrors, OversizeBlockStopsWithTheTraceIntact) {
   ASSERT_LT(r.samples.size(), golden.samples.size());
   Trace prefix;
   prefix.samples.assign(golden.samples.begin(), golden.samples.begin() + r.samples.size());
-  EXPECT_EQ(first_divergence(prefix, trace_from(r.samples)), "");
+  EXPECT_EQ(first_divergence(prefix, to_trace(r.samples)), "");
 }
 
 // F (N + 1) / 2 > B - 1: 964 * 17 / 2 = 8194 > 8191 (N = 16, B = 8192).
@@ -89,7 +89,7 @@ TEST(FpgaBoardErrors, FullSampleRingIsAnOverflow) {
   const Trace golden = run_buffered_dda(points_program(start, ends), 200, 16);
   Trace prefix;
   prefix.samples.assign(golden.samples.begin(), golden.samples.begin() + DP_SMP_RING_SLOTS);
-  EXPECT_EQ(first_divergence(prefix, trace_from(r.samples)), "");
+  EXPECT_EQ(first_divergence(prefix, to_trace(r.samples)), "");
 }
 
 // The host publishes a DP_BLK_WR more than a ring ahead of DP_BLK_RD after 400 blocks (its
@@ -108,7 +108,7 @@ TEST(FpgaBoardErrors, MalformedBlockStreamIsRejected) {
   ASSERT_LT(r.samples.size(), golden.samples.size());
   Trace prefix;
   prefix.samples.assign(golden.samples.begin(), golden.samples.begin() + r.samples.size());
-  EXPECT_EQ(first_divergence(prefix, trace_from(r.samples)), "");
+  EXPECT_EQ(first_divergence(prefix, to_trace(r.samples)), "");
 }
 
 // A host that stops taking samples after 10: the FPGA fills the 256 slots and refuses the next
@@ -127,7 +127,7 @@ TEST(FpgaBoardErrors, HostThatStopsDrainingOverflowsTheSampleRing) {
   const Trace golden = run_buffered_dda(points_program(start, ends), 200, 16);
   Trace prefix;
   prefix.samples.assign(golden.samples.begin(), golden.samples.begin() + 10);
-  EXPECT_EQ(first_divergence(prefix, trace_from(r.samples)), "");
+  EXPECT_EQ(first_divergence(prefix, to_trace(r.samples)), "");
 }
 
 TEST(FpgaBoardErrors, AbortStopsTheMotion) {

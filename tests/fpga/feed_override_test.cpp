@@ -93,7 +93,7 @@ TEST(FpgaFeedOverride, EqualsTheDspBoardSampleBySample) {
   EXPECT_EQ(fpga.host.dsp_error, DP_E_NONE);
   EXPECT_EQ(dsp.dsp_error, DP_E_NONE);
   ASSERT_GT(dsp.samples.size(), 0u);
-  EXPECT_EQ(first_divergence(trace_from(dsp.samples), trace_from(fpga.samples)), "");
+  EXPECT_EQ(first_divergence(to_trace(dsp.samples), to_trace(fpga.samples)), "");
   EXPECT_EQ(fpga.samples.size(), dsp.samples.size());
 
   // The overrides took effect. The moving average over N = 16 ticks of v_raw reaches a new F
@@ -109,7 +109,7 @@ TEST(FpgaFeedOverride, EqualsTheDspBoardSampleBySample) {
   // Without the override the samples would be the constant-F golden ones: they differ.
   const Program program = points_program({0, 0, 0}, line_ends(200000));
   const Trace constant = run_buffered_dda(program, 400, 16);
-  EXPECT_NE(first_divergence(constant, trace_from(fpga.samples)), "");
+  EXPECT_NE(first_divergence(constant, to_trace(fpga.samples)), "");
 }
 
 TEST(FpgaFeedOverride, AnOverrideAboveTheRingBudgetStopsBothBoardsTheSameWay) {
@@ -137,7 +137,7 @@ TEST(FpgaFeedOverride, AnOverrideAboveTheRingBudgetStopsBothBoardsTheSameWay) {
   const std::vector<HostSample> dsp_prefix(
       dsp.samples.begin(), dsp.samples.begin() + static_cast<std::ptrdiff_t>(std::min(
                                                      fpga.samples.size(), dsp.samples.size())));
-  EXPECT_EQ(first_divergence(trace_from(dsp_prefix), trace_from(fpga.samples)), "");
+  EXPECT_EQ(first_divergence(to_trace(dsp_prefix), to_trace(fpga.samples)), "");
 }
 
 }  // namespace

@@ -21,7 +21,7 @@ void expect_golden(const Program& program, std::int32_t feed, int taps) {
   EXPECT_EQ(r.host.dsp_status, DP_ST_DONE);
   EXPECT_EQ(r.host.dsp_error, DP_E_NONE);
   EXPECT_EQ(r.host.blocks_sent, motion.blocks.size());
-  EXPECT_EQ(first_divergence(golden, trace_from(r.samples)), "");
+  EXPECT_EQ(first_divergence(golden, to_trace(r.samples)), "");
   EXPECT_EQ(r.samples.size(), golden.samples.size());
   EXPECT_EQ(r.short_holds, 0u);
 }

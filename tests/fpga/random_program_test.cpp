@@ -66,7 +66,7 @@ TEST_P(FpgaRandomProgram, EqualsGoldenSampleBySample) {
   EXPECT_EQ(r.host.dsp_status, DP_ST_DONE);
   EXPECT_EQ(r.host.dsp_error, DP_E_NONE);
   EXPECT_EQ(r.host.underruns, 0);
-  EXPECT_EQ(first_divergence(golden, trace_from(r.samples)), "");
+  EXPECT_EQ(first_divergence(golden, to_trace(r.samples)), "");
   EXPECT_EQ(r.samples.size(), golden.samples.size());
 }
 

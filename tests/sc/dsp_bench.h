@@ -112,22 +112,15 @@ class DpramBench : public sc_module {
 
   // One host access of 1 us (an ISA cycle), waited out.
   uint16_t access(bool write, unsigned word, uint16_t value) {
-    unsigned char data[2] = {static_cast<unsigned char>(value),
-                             static_cast<unsigned char>(value >> 8)};
     tlm::tlm_generic_payload tx;
     DpramAccess timing;
     timing.hold = sc_time(1, SC_US);
-    tx.set_command(write ? tlm::TLM_WRITE_COMMAND : tlm::TLM_READ_COMMAND);
-    tx.set_address(2ull * word);
-    tx.set_data_ptr(data);
-    tx.set_data_length(2);
-    tx.set_streaming_width(2);
-    tx.set_extension(&timing);
     sc_time delay = SC_ZERO_TIME;
-    host->b_transport(tx, delay);
-    tx.clear_extension(&timing);
+    const uint16_t bus =
+        dpram_word_access(host, tx, write ? tlm::TLM_WRITE_COMMAND : tlm::TLM_READ_COMMAND,
+                          2ull * word, value, timing, delay);
     wait(delay);
-    return static_cast<uint16_t>(data[0] | (data[1] << 8));
+    return bus;
   }
 
  private:

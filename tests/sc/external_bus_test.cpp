@@ -51,11 +51,7 @@ class BusBench : public sc_module {
     DpramAccess timing;
     timing.hold = sc_time(50, SC_NS);
     timing.clock = sc_time(25, SC_NS);
-    tx.set_command(cmd);
-    tx.set_address(address);
-    tx.set_data_ptr(data);
-    tx.set_data_length(length);
-    tx.set_streaming_width(length);
+    set_access(tx, cmd, address, data, length);
     tx.set_extension(&timing);
     Result r;
     r.delay = offset;
@@ -73,19 +69,11 @@ class BusBench : public sc_module {
     return dsp_access(tlm::TLM_WRITE_COMMAND, address, v, offset);
   }
   void host_write(unsigned word, uint16_t v, sc_time hold) {
-    unsigned char data[2] = {static_cast<unsigned char>(v), static_cast<unsigned char>(v >> 8)};
     tlm::tlm_generic_payload tx;
     DpramAccess timing;
     timing.hold = hold;
-    tx.set_command(tlm::TLM_WRITE_COMMAND);
-    tx.set_address(2ull * word);
-    tx.set_data_ptr(data);
-    tx.set_data_length(2);
-    tx.set_streaming_width(2);
-    tx.set_extension(&timing);
     sc_time delay = SC_ZERO_TIME;
-    host->b_transport(tx, delay);
-    tx.clear_extension(&timing);
+    dpram_word_access(host, tx, tlm::TLM_WRITE_COMMAND, 2ull * word, v, timing, delay);
   }
 
  private:
@@ -157,11 +145,8 @@ TEST(ExternalBus, DebugAccessesMapToo) {
   b.dpram.poke(0x123, 0xBEEF);
   uint32_t value = 0;
   tlm::tlm_generic_payload tx;
-  tx.set_command(tlm::TLM_READ_COMMAND);
-  tx.set_address(DP_DSP_BASE + 0x123);
-  tx.set_data_ptr(reinterpret_cast<unsigned char*>(&value));
-  tx.set_data_length(4);
-  tx.set_streaming_width(4);
+  set_access(tx, tlm::TLM_READ_COMMAND, DP_DSP_BASE + 0x123,
+             reinterpret_cast<unsigned char*>(&value), 4);
   EXPECT_EQ(b.dsp->transport_dbg(tx), 4u);
   EXPECT_EQ(value, 0xBEEFu);
 }

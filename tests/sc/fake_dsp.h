@@ -64,23 +64,14 @@ class FakeDsp : public sc_module {
   struct Fatal {};  // unwinds the thread after a fatal error was posted
 
   uint16_t access(tlm::tlm_command cmd, unsigned word, uint16_t value) {
-    unsigned char data[2] = {static_cast<unsigned char>(value),
-                             static_cast<unsigned char>(value >> 8)};
     tlm::tlm_generic_payload tx;
     DpramAccess timing;
     timing.hold = config_.hold;
     timing.clock = sc_time(25, SC_NS);
-    tx.set_command(cmd);
-    tx.set_address(2ull * word);
-    tx.set_data_ptr(data);
-    tx.set_data_length(2);
-    tx.set_streaming_width(2);
-    tx.set_extension(&timing);
     sc_time delay = SC_ZERO_TIME;
-    socket->b_transport(tx, delay);
-    tx.clear_extension(&timing);
+    const uint16_t bus = dpram_word_access(socket, tx, cmd, 2ull * word, value, timing, delay);
     wait(delay);
-    return static_cast<uint16_t>(data[0] | (data[1] << 8));
+    return bus;
   }
   uint16_t rd(unsigned word) { return access(tlm::TLM_READ_COMMAND, word, 0); }
   void wr(unsigned word, uint16_t v) { access(tlm::TLM_WRITE_COMMAND, word, v); }

@@ -60,11 +60,7 @@ class Idt7024Bench : public sc_module {
     DpramAccess ext;
     ext.hold = spec.hold;
     ext.clock = spec.clock;
-    tx.set_command(cmd);
-    tx.set_address(address);
-    tx.set_data_ptr(data);
-    tx.set_data_length(spec.length);
-    tx.set_streaming_width(spec.length);
+    set_access(tx, cmd, address, data, spec.length);
     std::vector<unsigned char> be = spec.byte_enables;
     if (!be.empty()) {
       tx.set_byte_enable_ptr(be.data());

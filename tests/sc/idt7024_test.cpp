@@ -129,11 +129,7 @@ TEST(Idt7024Ram, DebugTransportHasNoSideEffects) {
   b.script = [](Idt7024Bench& b) {
     unsigned char data[2] = {0x34, 0x12};
     tlm::tlm_generic_payload tx;
-    tx.set_command(TLM_WRITE_COMMAND);
-    tx.set_address(2 * Idt7024::kMailboxLeft);
-    tx.set_data_ptr(data);
-    tx.set_data_length(2);
-    tx.set_streaming_width(2);
+    set_access(tx, TLM_WRITE_COMMAND, 2 * Idt7024::kMailboxLeft, data, 2);
     EXPECT_EQ(b.dsp->transport_dbg(tx), 2u);
     wait(ns(100));
   };
