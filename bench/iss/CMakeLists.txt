@@ -2,5 +2,5 @@
 if(NOT TARGET benchmark::benchmark)
   find_package(benchmark REQUIRED)
 endif()
-add_executable(iss_bench iss_bench.cpp)
-target_link_libraries(iss_bench PRIVATE bdda_sharc_iss bdda_sharc bdda_warnings benchmark::benchmark)
+add_executable(bench_iss iss_bench.cpp)
+target_link_libraries(bench_iss PRIVATE bdda_sharc_iss bdda_sharc bdda_warnings benchmark::benchmark)
