@@ -299,6 +299,16 @@ void write_outputs(const RegressArgs& args, const CampaignInfo& info,
     write_markdown(md, summary, records);
   }
   {
+    // The same as one self-contained page; with the mutation table of an earlier
+    // `--mutations` run into this folder, if there is one.
+    nlohmann::json mutations = nullptr;
+    if (std::ifstream m(out / "mutations.json"); m)
+      mutations = nlohmann::json::parse(m, nullptr, false);
+    if (mutations.is_discarded()) mutations = nullptr;
+    bdda::report::write_html(summary_document(summary, records, mutations), out.string(),
+                             (out / "summary.html").string());
+  }
+  {
     std::ofstream junit(args.junit.empty() ? (out / "junit.xml").string() : args.junit);
     write_junit(junit, info, records);
   }
@@ -358,11 +368,14 @@ void run_mutations(const RegressArgs& base) {
   }
   const double score = names.empty() ? 0.0 : 100.0 * caught / names.size();
   fs::create_directories(base.out);
-  std::ofstream(fs::path(base.out) / "mutations.json")
-      << nlohmann::json{{"seed", base.seed}, {"count", base.count},    {"mutations", names.size()},
-                        {"caught", caught},  {"score_percent", score}, {"table", table}}
-             .dump(1)
-      << "\n";
+  const nlohmann::json result{{"seed", base.seed},         {"count", base.count},
+                              {"mutations", names.size()}, {"caught", caught},
+                              {"score_percent", score},    {"table", table}};
+  std::ofstream(fs::path(base.out) / "mutations.json") << result.dump(1) << "\n";
+  bdda::report::Document doc("bdda regress --mutations");
+  add_mutations(doc, result);
+  bdda::report::write_markdown(doc, (fs::path(base.out) / "mutations.md").string());
+  bdda::report::write_html(doc, base.out, (fs::path(base.out) / "mutations.html").string());
   std::cout << fmt::format(
                    "bdda regress --mutations: {} of {} firmware mutations caught ({:.1f} %)",
                    caught, names.size(), score)

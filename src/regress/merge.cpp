@@ -261,6 +261,18 @@ MergeResult merge_shards(const std::string& dir_name, const CoverageJson& covera
     }
   }
   {
+    report::Document doc = summary_document(summary, records);
+    doc.heading(2, "Shards");
+    doc.paragraph(fmt::format("{} shards merged from {}/shard-i.", shards, dir_name));
+    if (!result.problems.empty()) {
+      std::vector<std::vector<std::string>> rows;
+      for (const auto& p : result.problems) rows.push_back({std::to_string(p.shard), p.what});
+      doc.table({"shard", "problem"}, rows);
+      doc.paragraph("Resubmit only them: `" + result.resubmit + "`");
+    }
+    report::write_html(doc, dir.string(), (dir / "summary.html").string());
+  }
+  {
     std::ofstream junit(dir / "junit.xml");
     write_junit(junit, info, records);
   }

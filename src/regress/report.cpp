@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "bdda/report/document.h"
+
 namespace bdda::regress {
 
 bool CaseRecord::pass() const {
@@ -129,35 +131,6 @@ void write_markdown(std::ostream& out, const nlohmann::json& s,
   }
 }
 
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t')
-          out += ' ';
-        else
-          out += c;
-    }
-  }
-  return out;
-}
-
 void write_junit(std::ostream& out, const CampaignInfo& info,
                  const std::vector<CaseRecord>& records) {
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"bdda regress\">\n";
@@ -185,8 +158,8 @@ void write_junit(std::ostream& out, const CampaignInfo& info,
       }
       const std::string message = "class " + v.cls + " (expected " + v.expected_cls + ")" +
                                   (v.divergence.empty() ? "" : "; " + v.divergence);
-      out << ">\n      <failure message=\"" << xml_escape(message) << "\">"
-          << xml_escape(
+      out << ">\n      <failure message=\"" << report::markup_escape(message) << "\">"
+          << report::markup_escape(
                  r.c.kind + ": " + v.detail +
                  (r.case_file.empty() ? "" : "; replay: bdda regress --replay " + r.case_file))
           << "</failure>\n    </testcase>\n";

@@ -57,8 +57,9 @@ void Document::list(std::vector<std::string> items) {
 
 std::string verdict_class(std::string_view text) {
   auto starts = [&](std::string_view word) { return text.substr(0, word.size()) == word; };
-  if (starts("DIFFERS") || starts("FAILED") || starts("MISSING")) return "bad";
-  if (starts("Identical") || starts("Agrees") || starts("equal")) return "good";
+  if (starts("DIFFERS") || starts("FAILED") || starts("MISSING") || starts("SURVIVED"))
+    return "bad";
+  if (starts("Identical") || starts("Agrees") || starts("equal") || starts("caught")) return "good";
   if (starts("Differs") || starts("Partly")) return "warn";
   return "";
 }
@@ -139,7 +140,7 @@ std::string base64(std::string_view bytes) {
   return out;
 }
 
-std::string html_escape(std::string_view text) {
+std::string markup_escape(std::string_view text) {
   std::string out;
   for (char c : text) {
     switch (c) {
@@ -155,8 +156,15 @@ std::string html_escape(std::string_view text) {
       case '"':
         out += "&quot;";
         break;
+      case '\'':
+        out += "&#39;";  // &apos; is XML's and HTML5's, not HTML 4's; &#39; is all three's
+        break;
       default:
-        out.push_back(c);
+        // XML 1.0 forbids the other C0 controls even as references; HTML calls them errors.
+        if (static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t' && c != '\r')
+          out += ' ';
+        else
+          out.push_back(c);
     }
   }
   return out;
@@ -170,7 +178,7 @@ std::string inline_html(std::string_view s) {
     if (c == '`') {
       const auto end = s.find('`', i + 1);
       if (end != std::string_view::npos) {
-        out += "<code>" + html_escape(s.substr(i + 1, end - i - 1)) + "</code>";
+        out += "<code>" + markup_escape(s.substr(i + 1, end - i - 1)) + "</code>";
         i = end + 1;
         continue;
       }
@@ -189,13 +197,13 @@ std::string inline_html(std::string_view s) {
       const auto mid = s.find("](", i);
       const auto end = mid == std::string_view::npos ? mid : s.find(')', mid);
       if (end != std::string_view::npos) {
-        out += "<a href=\"" + html_escape(s.substr(mid + 2, end - mid - 2)) + "\">" +
+        out += "<a href=\"" + markup_escape(s.substr(mid + 2, end - mid - 2)) + "\">" +
                inline_html(s.substr(i + 1, mid - i - 1)) + "</a>";
         i = end + 1;
         continue;
       }
     }
-    out += html_escape(std::string_view(&c, 1));
+    out += markup_escape(std::string_view(&c, 1));
     ++i;
   }
   return out;
@@ -227,7 +235,7 @@ std::string read_png(const std::string& path) {
 std::string to_html(const Document& doc, const std::string& base_dir) {
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>"
-    << html_escape(doc.title()) << "</title>\n<style>" << kStyle << "</style>\n</head>\n<body>\n"
+    << markup_escape(doc.title()) << "</title>\n<style>" << kStyle << "</style>\n</head>\n<body>\n"
     << "<h1>" << inline_html(doc.title()) << "</h1>\n";
   for (const Block& b : doc.blocks()) {
     switch (b.kind) {
@@ -255,9 +263,10 @@ std::string to_html(const Document& doc, const std::string& base_dir) {
         break;
       }
       case Block::Kind::kImage:
-        h << "<figure><img alt=\"" << html_escape(b.text) << "\" title=\"" << html_escape(b.file)
-          << "\" src=\"data:image/png;base64," << base64(read_png(base_dir + "/" + b.file))
-          << "\"><figcaption>" << inline_html(b.text) << "</figcaption></figure>\n";
+        h << "<figure><img alt=\"" << markup_escape(b.text) << "\" title=\""
+          << markup_escape(b.file) << "\" src=\"data:image/png;base64,"
+          << base64(read_png(base_dir + "/" + b.file)) << "\"><figcaption>" << inline_html(b.text)
+          << "</figcaption></figure>\n";
         break;
       case Block::Kind::kList:
         h << "<ul>\n";

@@ -47,3 +47,20 @@ foreach(mutation MUT_RTL_DDA_GT MUT_RTL_DDA_SIGN MUT_RTL_ISR_V_LOW_BIT)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/rtl_mutant.cmake)
   set_tests_properties(regress.rtl_mutant.${mutation} PROPERTIES LABELS regress TIMEOUT 600)
 endforeach()
+
+# summary.html (docs/regress.md "Outputs"): written beside summary.md with the failures and
+# links to their case files, and rendered in headless Chromium like the paper's page.
+add_test(NAME regress.summary_html
+         COMMAND ${CMAKE_COMMAND} -DBDDA=$<TARGET_FILE:bdda> -DWORK=${work}/html
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/summary_html.cmake)
+set_tests_properties(regress.summary_html PROPERTIES LABELS regress TIMEOUT 600
+                     FIXTURES_SETUP regress_html)
+find_program(CHROMIUM NAMES chromium chromium-browser REQUIRED)
+find_program(IDENTIFY NAMES identify-im6.q16 identify REQUIRED)
+add_test(NAME regress.summary_html_in_chromium
+         COMMAND ${CMAKE_COMMAND} -DCHROMIUM=${CHROMIUM} -DIDENTIFY=${IDENTIFY}
+                 -DHTML=${work}/html/summary.html -DWORK=${work}/html_check -DMIN_IMAGES=0
+                 "-DNEEDED=class=\"good\">equal, 3 cases<|class=\"bad\">FAILED: "
+                 -P ${PROJECT_SOURCE_DIR}/tests/report/html_in_chromium.cmake)
+set_tests_properties(regress.summary_html_in_chromium PROPERTIES LABELS regress TIMEOUT 600
+                     FIXTURES_REQUIRED regress_html)

@@ -28,7 +28,12 @@ TEST(Base64, HighBytes) {
 }
 
 TEST(Html, EscapesAndInlineMarkup) {
-  EXPECT_EQ(html_escape("a<b & \"c\">"), "a&lt;b &amp; &quot;c&quot;&gt;");
+  EXPECT_EQ(markup_escape("a<b & \"c\">"), "a&lt;b &amp; &quot;c&quot;&gt;");
+  // The apostrophe (XML attribute quotes) and C0 controls, which XML 1.0 forbids: a space.
+  EXPECT_EQ(markup_escape("it's"), "it&#39;s");
+  EXPECT_EQ(markup_escape(std::string("a\x01"
+                                      "b\tc\n")),
+            "a b\tc\n");
   EXPECT_EQ(inline_html("run `gtkwave <f>` now"), "run <code>gtkwave &lt;f&gt;</code> now");
   EXPECT_EQ(inline_html("**PASSED**: *all*"), "<strong>PASSED</strong>: <em>all</em>");
   EXPECT_EQ(inline_html("[`w.vcd`](waves/w.vcd)"),

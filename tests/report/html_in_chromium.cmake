@@ -1,5 +1,8 @@
-# cmake -DCHROMIUM=... -DIDENTIFY=... -DHTML=index.html -DWORK=dir -P html_in_chromium.cmake
+# cmake -DCHROMIUM=... -DIDENTIFY=... -DHTML=index.html -DWORK=dir [-DMIN_IMAGES=n]
+#       [-DNEEDED=text|text] -P html_in_chromium.cmake
 # Opens the report page in headless Chromium as a reader would:
+# 0. the page has at least MIN_IMAGES <img> (default 1), and each NEEDED text (e.g. a verdict
+#    cell, `class="bad">FAILED`) is in the DOM the browser built;
 # 1. a copy of the page with a probe script appended marks every <img> after load as decoded
 #    (naturalWidth > 0) or not; --dump-dom prints the DOM after the script ran, and every image
 #    of the page must be marked decoded (a missing or corrupt data URI gives naturalWidth 0);
@@ -8,10 +11,13 @@
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 file(READ ${HTML} page)
+if(NOT DEFINED MIN_IMAGES)
+  set(MIN_IMAGES 1)
+endif()
 string(REGEX MATCHALL "<img " images "${page}")
 list(LENGTH images n_images)
-if(n_images LESS 1)
-  message(FATAL_ERROR "${HTML} has no <img> at all")
+if(n_images LESS MIN_IMAGES)
+  message(FATAL_ERROR "${HTML} has ${n_images} <img>, expected at least ${MIN_IMAGES}")
 endif()
 set(probe [=[<script>
 window.addEventListener('load', () => {
@@ -34,6 +40,13 @@ string(FIND "${dom}" "data-probe=\"done\"" probed_at)
 if(probed_at EQUAL -1)
   message(FATAL_ERROR "the probe script never ran (no load event in the dumped DOM)")
 endif()
+string(REPLACE "|" ";" needed "${NEEDED}")
+foreach(text IN LISTS needed)
+  string(FIND "${dom}" "${text}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "the page Chromium rendered from ${HTML} lacks '${text}'")
+  endif()
+endforeach()
 string(REGEX MATCHALL "data-decoded=\"yes\"" decoded "${dom}")
 string(REGEX MATCHALL "data-decoded=\"no\"" broken "${dom}")
 list(LENGTH decoded n_decoded)

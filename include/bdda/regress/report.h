@@ -1,5 +1,5 @@
 // The campaign's outputs (docs/regress.md "Outputs"): JSON Lines per case, summary JSON,
-// Markdown summary, JUnit XML.
+// Markdown summary, JUnit XML, and the HTML page.
 #pragma once
 
 #include <cstdint>
@@ -12,6 +12,7 @@
 
 #include "bdda/regress/case.h"
 #include "bdda/regress/check.h"
+#include "bdda/report/document.h"
 
 namespace bdda::regress {
 
@@ -41,7 +42,14 @@ void write_markdown(std::ostream& out, const nlohmann::json& summary,
 void write_junit(std::ostream& out, const CampaignInfo& info,
                  const std::vector<CaseRecord>& records);
 
-// XML character escaping for attribute and text content.
-std::string xml_escape(const std::string& s);
+// The campaign as a report Document (bdda/report/document.h): the verdict per path, each
+// failure with its first divergence and links to its saved case files, coverage, and the
+// firmware mutation table when `mutations` (mutations.json's object) is not null. The HTML page
+// summary.html is this document; summary.md stays the Markdown above.
+report::Document summary_document(const nlohmann::json& summary,
+                                  const std::vector<CaseRecord>& records,
+                                  const nlohmann::json& mutations = nullptr);
+// Adds the mutation table of mutations.json's object to doc.
+void add_mutations(report::Document& doc, const nlohmann::json& mutations);
 
 }  // namespace bdda::regress

@@ -42,8 +42,9 @@ class Document {
   std::vector<Block> blocks_;
 };
 
-// "good", "warn" or "bad" for a verdict cell, by its first word: Identical / Agrees / equal are
-// good, "Differs in detail" and other partial words warn, DIFFERS / FAILED / MISSING are bad;
+// "good", "warn" or "bad" for a verdict cell, by its first word: Identical / Agrees / equal /
+// caught (a mutation) are good, "Differs in detail" and other partial words warn, DIFFERS /
+// FAILED / MISSING / SURVIVED (a mutation) are bad;
 // "" for anything else.
 std::string verdict_class(std::string_view text);
 
@@ -57,7 +58,9 @@ void write_html(const Document& doc, const std::string& base_dir, const std::str
 
 // Helpers, exposed for tests and for other writers.
 std::string base64(std::string_view bytes);
-std::string html_escape(std::string_view text);
+// The one escape for HTML and XML text and attribute values (the JUnit file uses it too):
+// & < > " ' as references, C0 controls other than tab, CR and LF as a space.
+std::string markup_escape(std::string_view text);
 std::string inline_html(std::string_view markdown);  // the inline subset above, as HTML
 
 }  // namespace bdda::report
