@@ -61,11 +61,15 @@ bdda::cli::Command reg("paper", [](CLI::App& app) {
   sub->add_option("--waves-program", o->waves_program,
                   "G-code program whose waves each path writes ('' for none)")
       ->capture_default_str();
+  auto no_screens = std::make_shared<bool>(false);
+  sub->add_flag("--no-screenshots", *no_screens,
+                "take no GTKWave screenshots of the waves (the report says so)");
   sub->add_option("--path", *names,
                   "check only this path (repeatable; e.g. 'DSP board (SystemC)'); default: all");
   sub->add_option("--firmware", bdda::cli::paper_firmware(),
                   "firmware image or .asm source for the DSP board path (default: the built one)");
-  sub->callback([o, update_docs, names] {
+  sub->callback([o, update_docs, names, no_screens] {
+    o->screenshots = !*no_screens;
     if (*update_docs) o->docs_table = "docs/reproduction.md";
     o->paths = selected_paths(*names);
     const auto outcome = bdda::report::reproduce_paper(*o);

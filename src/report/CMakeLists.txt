@@ -6,4 +6,5 @@ target_link_libraries(bdda_report PUBLIC bdda_golden bdda_sharc PRIVATE bdda_war
 bdda_cli_link(bdda_report)
 # Where `bdda paper` finds the GTKWave save files and the filters the build makes (waves/).
 target_compile_definitions(bdda_report PRIVATE BDDA_GTKW_SAVE_DIR="${PROJECT_SOURCE_DIR}/waves"
-                                               BDDA_GTKW_FILTER_DIR="${CMAKE_BINARY_DIR}/waves")
+                                               BDDA_GTKW_FILTER_DIR="${CMAKE_BINARY_DIR}/waves"
+                                               BDDA_GTKW_SHOT="${PROJECT_SOURCE_DIR}/scripts/gtkwave-shot")

@@ -15,6 +15,7 @@
 #include "bdda/report/paper_compare.h"
 #include "bdda/report/paper_compute.h"
 #include "bdda/report/paper_figures.h"
+#include "bdda/report/paper_screens.h"
 #include "bdda/report/paper_verify.h"
 
 namespace bdda::report {
@@ -28,6 +29,7 @@ struct Verified {
   std::string golden_digest;
   std::vector<PathCheck> checks;
   std::vector<WaveFile> waves;
+  Screenshots screens;
   std::vector<std::string> failures;
 };
 
@@ -55,6 +57,7 @@ Verified compute_and_verify(const PaperOptions& o) {
   v.waves = write_waves(o, v.results.feed);
   for (const auto& w : v.waves)
     if (!w.error.empty()) v.failures.push_back(fmt::format("{}: no waves: {}", w.path, w.error));
+  v.screens = take_screenshots(o, v.waves);
   return v;
 }
 
@@ -126,6 +129,23 @@ void add_paths(Document& doc, const Verified& v, bool have_paths) {
   doc.table({"path", "du", "verdict", "notes"}, rows, 2);
 }
 
+// What a person sees opening each waves file with its save file (README.md, "Using the CLI"); when
+// no picture could be taken the report says why, never silently leaves them out.
+void add_screenshots(Document& doc, const Screenshots& s) {
+  doc.heading(3, "The waves in GTKWave");
+  if (!s.not_taken.empty()) {
+    doc.paragraph(fmt::format("*GTKWave screenshots {}.*", s.not_taken));
+    return;
+  }
+  if (s.shots.empty()) doc.paragraph("*No waves file has a GTKWave save file to show it with.*");
+  for (const auto& shot : s.shots) {
+    if (shot.png.empty())
+      doc.paragraph(fmt::format("*GTKWave screenshot of {} MISSING: {}*", shot.path, shot.error));
+    else
+      doc.image(shot.png, fmt::format("{} in GTKWave with its save file (Xvfb)", shot.path));
+  }
+}
+
 void add_waves(Document& doc, const PaperOptions& o, const Verified& v) {
   if (o.waves_program.empty()) return;
   doc.heading(2, "Waves");
@@ -140,6 +160,7 @@ void add_waves(Document& doc, const PaperOptions& o, const Verified& v) {
                                                   w.file, program, w.hint)
                                     : fmt::format("{}: no waves: {}", w.path, w.error));
   doc.list(items);
+  add_screenshots(doc, v.screens);
 }
 
 Document render(const PaperOptions& o, const Verified& v, const std::vector<Figure>& figures) {
@@ -177,6 +198,9 @@ std::string built_gtkw_save_dir() {
 }
 std::string built_gtkw_filter_dir() {
   return BDDA_GTKW_FILTER_DIR;
+}
+std::string built_gtkw_shot() {
+  return BDDA_GTKW_SHOT;
 }
 
 PaperOutcome reproduce_paper(const PaperOptions& o) {

@@ -109,6 +109,7 @@ std::vector<WaveFile> write_waves(const PaperOptions& o, std::int32_t feed) {
       path.waves(program, feed, o.taps, o.out_dir + "/" + file);
       w.file = file;
       const std::string save = copy_save_file(o, path.viewer_hint);
+      w.save = save;
       if (!save.empty())
         w.hint = fmt::format("open with `gtkwave {} waves/{}` in the report folder", file, save);
     } catch (const std::exception& e) {

@@ -24,6 +24,7 @@ find_program(IDENTIFY NAMES identify-im6.q16 identify REQUIRED)
 add_test(NAME report.paper_html_in_chromium
          COMMAND ${CMAKE_COMMAND} -DCHROMIUM=${CHROMIUM} -DIDENTIFY=${IDENTIFY}
                  -DHTML=${out}/paper/index.html -DWORK=${out}/html_check
+                 "-DNEEDED=title=\"screens/dsp_board_systemc.png\"|title=\"screens/rtl_verilator.png\"|title=\"screens/fpga_board_systemc.png\""
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/html_in_chromium.cmake)
 set_tests_properties(report.paper_html_in_chromium PROPERTIES FIXTURES_REQUIRED paper_report)
 
@@ -43,13 +44,20 @@ add_test(NAME report.paper_missing_firmware_fails
          COMMAND ${CMAKE_COMMAND} -DBDDA=$<TARGET_FILE:bdda> -DWORK=${out}/missing
                  "-DPATH_NAME=${dsp_path}" -P ${CMAKE_CURRENT_SOURCE_DIR}/paper_missing_firmware.cmake)
 
+# No xvfb-run nor GTKWave: the report says the screenshots were not taken, and why.
+find_program(GNUPLOT gnuplot REQUIRED)
+add_test(NAME report.paper_no_screenshot_tools
+         COMMAND ${CMAKE_COMMAND} -DBDDA=$<TARGET_FILE:bdda> -DWORK=${out}/no_screens
+                 -DGNUPLOT=${GNUPLOT} -P ${CMAKE_CURRENT_SOURCE_DIR}/paper_no_screenshot_tools.cmake)
+
 add_test(NAME report.paper_unknown_path
          COMMAND ${CMAKE_COMMAND} -DBDDA=$<TARGET_FILE:bdda> -DWORK=${out}/unknown
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/paper_unknown_path.cmake)
 
 set_property(TEST report.paper_clean report.paper report.paper_html_in_chromium
              report.paper_broken_firmware_fails report.paper_firmware_source_passes
-             report.paper_missing_firmware_fails report.paper_unknown_path PROPERTY LABELS report)
+             report.paper_missing_firmware_fails report.paper_unknown_path
+             report.paper_no_screenshot_tools PROPERTY LABELS report)
 
 # Each GTKWave save file opened with the waves `bdda paper` wrote, in GTKWave under Xvfb: the
 # named signals are there, the window shows transitions, the translated values read as the

@@ -26,6 +26,12 @@ struct VerificationPath {
   std::string viewer_hint;
 };
 
+// This build's waves/ folder (save files) and build/waves (filters made from the firmware).
+std::string built_gtkw_save_dir();
+std::string built_gtkw_filter_dir();
+// scripts/gtkwave-shot of this source tree.
+std::string built_gtkw_shot();
+
 struct PaperOptions {
   std::string out_dir = "build/report";
   std::string docs_table;  // when set, the comparison table is also written there
@@ -40,11 +46,11 @@ struct PaperOptions {
   // files pointing at the copied filters. Empty: not copied.
   std::string gtkw_save_dir;
   std::string gtkw_filter_dir;
+  // GTKWave screenshots of each waves file with its save file (paper_screens.h), taken with
+  // this script under xvfb-run; false: not taken, and the report says so.
+  bool screenshots = true;
+  std::string gtkw_shot = built_gtkw_shot();
 };
-
-// This build's waves/ folder (save files) and build/waves (filters made from the firmware).
-std::string built_gtkw_save_dir();
-std::string built_gtkw_filter_dir();
 
 struct PaperOutcome {
   std::string markdown;  // OUT/index.md

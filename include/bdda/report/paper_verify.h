@@ -29,6 +29,7 @@ struct WaveFile {
   std::string path;   // VerificationPath::name
   std::string file;   // relative to the report folder; empty when writing failed
   std::string hint;   // how to open it
+  std::string save;   // the GTKWave save file copied next to it (in waves/), or ""
   std::string error;  // why there are no waves
 };
 
