@@ -11,15 +11,19 @@
 #include <memory>
 #include <random>
 #include <stdexcept>
+#include <type_traits>
+#include <utility>
 
 #include <fmt/format.h>
 
 #include "Vbdda_top.h"
+#include "Vbdda_top___024root.h"  // the root's members, for HasClockHistory
 // The fast model (Model::fast) is built only beside the checked RTL model; the gate-level and
 // coverage builds run their one model for both Options::model values.
 #if !defined(BDDA_RTL_GATE_LEVEL) && !defined(BDDA_RTL_COVERAGE)
 #define BDDA_RTL_HAS_FAST_MODEL 1
 #include "Vbdda_top_fast.h"
+#include "Vbdda_top_fast___024root.h"
 #endif
 #include "bdda/error.h"
 #include "bdda/golden/blocks.h"
@@ -60,6 +64,19 @@ void open_fst(Vbdda_top&, FstWriter&, const std::string& path) {
 }
 #endif
 
+// Whether a verilated model keeps the clock's value of its last eval where the harness can
+// reach it (Verilator 5's root member __Vtrigrprev__TOP__clk, from which eval() detects the
+// posedge). Then a rising edge needs one eval, not two: the eval at clk = 0 in between only
+// records clk = 0 there (nothing in bdda_top is clocked on the falling edge) and recomputes the
+// outputs that depend on inputs combinationally (only `idle` and `status`, whose cfg inputs are
+// constant), which the harness reads only at an idle probe. A model without it (another
+// Verilator) takes both evals.
+template <class Root, class = void>
+struct HasClockHistory : std::false_type {};
+template <class Root>
+struct HasClockHistory<Root, std::void_t<decltype(std::declval<Root&>().__Vtrigrprev__TOP__clk)>>
+    : std::true_type {};
+
 template <class Top>
 class Bench {
  public:
@@ -96,15 +113,34 @@ class Bench {
   void settle() {
     top_->clk = 0;
     top_->eval();
+    ++evals_;
     dump(0);
   }
   void rise() {
     top_->clk = 1;
     top_->eval();
+    ++evals_;
     dump(kHalfPeriodNs);
     ++cycles_;
     ++evaluated_;
   }
+  // One clock without the eval at clk = 0 (see HasClockHistory): the inputs set since the last
+  // eval are applied and the rising edge taken by a single eval. Only without waves.
+  void rise_only() {
+    if constexpr (HasClockHistory<std::remove_pointer_t<decltype(top_->rootp)>>::value) {
+      top_->rootp->__Vtrigrprev__TOP__clk = 0;
+      top_->clk = 1;
+      top_->eval();
+      ++evals_;
+      ++cycles_;
+      ++evaluated_;
+    } else {
+      settle();
+      rise();
+    }
+  }
+  static constexpr bool kOneEvalPerClock =
+      HasClockHistory<std::remove_pointer_t<decltype(std::declval<Top&>().rootp)>>::value;
   // n clocks in which the model is idle: its state does not change, so they are only counted.
   void skip(std::uint64_t n) {
     cycles_ += n;
@@ -114,6 +150,9 @@ class Bench {
   }
   std::uint64_t evaluated() const {
     return evaluated_;
+  }
+  std::uint64_t evals() const {
+    return evals_;
   }
 
  private:
@@ -125,6 +164,7 @@ class Bench {
   std::unique_ptr<FstWriter> fst_;
   std::uint64_t cycles_ = 0;
   std::uint64_t evaluated_ = 0;
+  std::uint64_t evals_ = 0;
 };
 
 std::int32_t as_int(std::uint32_t bits) {
@@ -156,7 +196,13 @@ Result simulate(const Point& start, const std::vector<Point>& blocks, const Opti
   top.rst = 0;
   const std::uint64_t cycle0 = bench.cycles();
   const std::uint64_t evaluated0 = bench.evaluated();
+  const std::uint64_t evals0 = bench.evals();
   const bool skip_idle = o.skip_idle && o.fst_path.empty() && o.out_ready_percent == 100;
+  // One eval per clock (Bench::rise_only) unless waves are written (they show both edges);
+  // `idle` is then read, after an eval at clk = 0, only every kIdleProbe clocks: an idle clock
+  // evaluated is only a clock not skipped, never a different result.
+  const bool one_eval = o.one_eval_per_clock && o.fst_path.empty() && Bench<Top>::kOneEvalPerClock;
+  const std::uint64_t probe_every = one_eval ? kIdleProbe : 1;
 
   std::mt19937 random(o.seed);
   std::uniform_int_distribution<int> percent(1, 100);
@@ -187,7 +233,10 @@ Result simulate(const Point& start, const std::vector<Point>& blocks, const Opti
       top.blk_valid = 0;
     }
     top.out_ready = o.out_ready_percent == 100 || percent(random) <= o.out_ready_percent;
-    bench.settle();
+    // The outputs read below but `idle` are registered: the last eval left them as the edge
+    // will see them. `idle` (combinational of the inputs) needs the eval at clk = 0.
+    const bool probe = skip_idle && phase % probe_every == 0;
+    if (!one_eval || probe) bench.settle();
     const bool block_taken = top.blk_valid && top.blk_ready;
     const bool sample_taken = top.out_valid && top.out_ready;
     if (sample_taken) {
@@ -197,14 +246,17 @@ Result simulate(const Point& start, const std::vector<Point>& blocks, const Opti
     }
     const bool done = (top.status & 2u) != 0 && !top.out_valid;
     if (done) break;
-    if (skip_idle && top.idle && now != 0 && phase != 0) {
+    if (probe && top.idle && now != 0 && phase != 0) {
       // Clocks phase .. period - 1 change nothing (the block on offer stays offered, no tick
       // comes): count them and go on with the tick's clock.
       bench.skip(period - phase);
       phase = period - 1;
       continue;
     }
-    bench.rise();
+    if (one_eval && !probe)
+      bench.rise_only();
+    else
+      bench.rise();
     if (block_taken) ++next;
     if (block_taken || sample_taken || top.entries_written != last_written) {
       last_written = top.entries_written;
@@ -219,6 +271,7 @@ Result simulate(const Point& start, const std::vector<Point>& blocks, const Opti
   }
   result.clock_cycles = bench.cycles() - cycle0;
   result.evaluated_cycles = bench.evaluated() - evaluated0;
+  result.model_evals = bench.evals() - evals0;
   result.entries = top.entries_written;
   result.underruns = top.underruns;
   result.rejected_blocks = top.rejected_blocks;

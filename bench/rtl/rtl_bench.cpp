@@ -62,6 +62,26 @@ void BM_RtlPaperCaseFast(benchmark::State& state) {
 }
 BENCHMARK(BM_RtlPaperCaseFast)->Unit(benchmark::kMillisecond);
 
+// The previous harness on the same models (two evals per clock, idle tested every clock:
+// Options::one_eval_per_clock = false), measured in the same run for the ratio
+// (bench/rtl/compare_previous.sh prints it).
+void BM_RtlPaperCasePrevious(benchmark::State& state) {
+  bdda::rtl::Options options;
+  options.clocks_per_tick = kPreviousPeriod;
+  options.one_eval_per_clock = false;
+  run_paper(state, options);
+}
+BENCHMARK(BM_RtlPaperCasePrevious)->Unit(benchmark::kMillisecond);
+
+void BM_RtlPaperCaseFastPrevious(benchmark::State& state) {
+  bdda::rtl::Options options;
+  options.clocks_per_tick = kPreviousPeriod;
+  options.model = bdda::rtl::Model::fast;
+  options.one_eval_per_clock = false;
+  run_paper(state, options);
+}
+BENCHMARK(BM_RtlPaperCaseFastPrevious)->Unit(benchmark::kMillisecond);
+
 // Every clock evaluated (the previous harness's way), to see what skipping gains.
 void BM_RtlPaperCaseEveryClock(benchmark::State& state) {
   bdda::rtl::Options options;

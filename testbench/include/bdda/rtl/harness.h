@@ -37,6 +37,10 @@ struct Options {
   // to the next tick, as the FPGA board model does; false evaluates every clock. Only when no
   // FST is written and the consumer is always ready (out_ready_percent = 100).
   bool skip_idle = true;
+  // One model eval per clock instead of two (clk = 0, clk = 1) when no FST is written, and the
+  // idle test every kIdleProbe clocks (harness.cpp, HasClockHistory). false: the previous
+  // harness (two evals, idle tested every clock), kept for bench_rtl's side-by-side numbers.
+  bool one_eval_per_clock = true;
   // Refuse (ValidationError) a feed the ring cannot hold: F (N + 1) / 2 > B - 1 entries
   // (docs/contract.md §5), as the DSP refuses it. false: run it anyway, to see the underruns.
   bool check_ring_budget = true;
@@ -47,6 +51,10 @@ struct Options {
   std::uint32_t seed = 1;  // for out_ready and for the random initial state of the model
 };
 
+// How often the one-eval harness tests `idle` (clocks): skipping starts up to this many - 1
+// clocks later than with a test every clock.
+inline constexpr std::uint64_t kIdleProbe = 16;
+
 struct Result {
   Trace trace;
   std::int64_t entries = 0;  // entries written by the DDA (L when the run is complete)
@@ -56,6 +64,7 @@ struct Result {
   std::int64_t stream_overflows = 0;
   std::uint64_t clock_cycles = 0;      // clocks from reset release to the end of motion
   std::uint64_t evaluated_cycles = 0;  // of them evaluated (the others skipped while idle)
+  std::uint64_t model_evals = 0;       // calls of the model's eval() for them
   std::uint32_t clocks_per_tick = 0;
   std::uint32_t status = 0;  // rtl status word (bdda_top.v)
 };
