@@ -1,51 +1,64 @@
 #!/usr/bin/env bash
-# bench_rtl of this checkout next to bench_rtl of an earlier commit, in one run: the two
-# binaries take turns (REPS rounds of the paper case each, alternating, so both see the same
-# machine load) and the table gives the median of each.
-#   usage: bench/rtl/compare_previous.sh [COMMIT] [REPS]   (default 9717334, 5)
-# The earlier commit is exported with `git archive` into build/bench-previous/COMMIT and only
-# its bench_rtl is built there (once). This checkout's build/bin/bench_rtl must be built.
+# bench_rtl's paper case, the previous harness next to this one, in one run of one binary: the
+# previous harness is Options::one_eval_per_clock = false (an eval at clk = 0 and one at clk = 1
+# every clock, idle tested every clock), kept for this comparison (BM_RtlPaperCase*Previous).
+# The benchmarks take turns (REPS rounds, alternating, so all see the same machine load); the
+# table gives the fastest and the median CPU time of each, and the ratio to the previous
+# harness on the checked model (BM_RtlPaperCasePrevious, the default build of the commit
+# before). With COMMIT, that commit's own bench_rtl (exported with `git archive` into
+# build/bench-previous/COMMIT and built there once) takes its turn too.
+#   usage: bench/rtl/compare_previous.sh [REPS] [COMMIT]   (default 7, none)
+# This checkout's build/bin/bench_rtl must be built.
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/../.." && pwd)
-commit=${1:-9717334}
-reps=${2:-5}
+reps=${1:-7}
+commit=${2:-}
 new=$root/build/bin/bench_rtl
-old_src=$root/build/bench-previous/$commit
-old=$old_src/build/bin/bench_rtl
 [ -x "$new" ] || { echo "$0: error: $new is missing (cmake --build --preset default)" >&2; exit 1; }
-if [ ! -x "$old" ]; then
-  mkdir -p "$old_src"
-  git -C "$root" archive "$commit" | tar -x -C "$old_src"
-  cmake -S "$old_src" -B "$old_src/build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
-  cmake --build "$old_src/build" --target bench_rtl -j "$(nproc)" >/dev/null
+old=
+if [ -n "$commit" ]; then
+  old_src=$root/build/bench-previous/$commit
+  old=$old_src/build/bin/bench_rtl
+  if [ ! -x "$old" ]; then
+    mkdir -p "$old_src"
+    git -C "$root" archive "$commit" | tar -x -C "$old_src"
+    cmake -S "$old_src" -B "$old_src/build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+    cmake --build "$old_src/build" --target bench_rtl -j "$(nproc)" >/dev/null
+  fi
 fi
 
-run() {  # run BINARY FILTER -> "cpu_ms cycles_per_s" of one repetition
+run() {  # run BINARY FILTER -> "cpu_ms cycles" of one repetition
   "$1" --benchmark_filter="^$2\$" --benchmark_min_time=0 --benchmark_format=json 2>/dev/null |
-    python3 -c 'import json,sys; b=json.load(sys.stdin)["benchmarks"][0]; print(b["cpu_time"], b["cycles/s"])'
+    python3 -c 'import json,sys; b=json.load(sys.stdin)["benchmarks"][0]; print(b["cpu_time"], b["cycles"])'
 }
-declare -A cpu rate
+keys=(new.BM_RtlPaperCasePrevious new.BM_RtlPaperCase new.BM_RtlPaperCaseFastPrevious
+      new.BM_RtlPaperCaseFast)
+[ -n "$old" ] && keys=(old.BM_RtlPaperCase "${keys[@]}")
+declare -A cpu cycles
 for ((i = 0; i < reps; i++)); do
-  for side in old new; do
-    bin=$old; filter=BM_RtlPaperCase
-    [ $side = new ] && bin=$new
-    for f in BM_RtlPaperCase $([ $side = new ] && echo BM_RtlPaperCaseFast BM_RtlPaperCaseEveryClock); do
-      read -r c r < <(run "$bin" "$f")
-      cpu[$side.$f]+="$c "
-      rate[$side.$f]+="$r "
-    done
+  for key in "${keys[@]}"; do
+    bin=$new
+    [ "${key%%.*}" = old ] && bin=$old
+    read -r c n < <(run "$bin" "${key#*.}")
+    cpu[$key]+="$c "
+    cycles[$key]=$n
   done
 done
-median() { tr ' ' '\n' | grep -v '^$' | sort -g | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'; }
-echo "bench_rtl, paper case (du = 4e-4, F = 400, N = 16), median of $reps alternating rounds, CPU time"
+stat() { tr ' ' '\n' | grep -v '^$' | sort -g | awk -v what="$1" '{ v[NR] = $1 }
+  END { print (what == "min" ? v[1] : v[int((NR + 1) / 2)]) }'; }
+base=$(echo "${cpu[new.BM_RtlPaperCasePrevious]}" | stat min)
+echo "bench_rtl, paper case (du = 4e-4, F = 400, N = 16, 928 clocks per tick), $reps alternating"
+echo "rounds, CPU time; M clocks/s counts every simulated clock (skipped idle ones included)"
 echo
-echo "| build | benchmark | CPU ms | M clock cycles/s |"
-echo "|---|---|---|---|"
-for key in old.BM_RtlPaperCase new.BM_RtlPaperCase new.BM_RtlPaperCaseFast new.BM_RtlPaperCaseEveryClock; do
-  side=${key%%.*}; name=${key#*.}
-  label=$([ "$side" = old ] && echo "$commit" || echo "$(git -C "$root" rev-parse --short HEAD) (this checkout)")
-  c=$(echo "${cpu[$key]}" | median)
-  r=$(echo "${rate[$key]}" | median)
-  printf '| %s | %s | %.1f | %.1f |\n' "$label" "$name" "$c" "$(python3 -c "print($r / 1e6)")"
+echo "| build | benchmark | fastest ms | M clocks/s | median ms | M clocks/s | x previous |"
+echo "|---|---|---|---|---|---|---|"
+for key in "${keys[@]}"; do
+  name=${key#*.}
+  label="$(git -C "$root" rev-parse --short HEAD) (this checkout)"
+  [ "${key%%.*}" = old ] && label="$commit"
+  lo=$(echo "${cpu[$key]}" | stat min)
+  med=$(echo "${cpu[$key]}" | stat median)
+  python3 -c "n = ${cycles[$key]}; lo = $lo; med = $med; base = $base
+print('| $label | $name | %.1f | %.1f | %.1f | %.1f | %.2f |' % (lo, n / lo / 1e3, med, n / med / 1e3, base / lo))"
 done
