@@ -5,15 +5,16 @@
 # The benchmarks take turns (REPS rounds, alternating, so all see the same machine load); the
 # table gives the fastest and the median CPU time of each, and the ratio to the previous
 # harness on the checked model (BM_RtlPaperCasePrevious, the default build of the commit
-# before). With COMMIT, that commit's own bench_rtl (exported with `git archive` into
+# before). With a COMMIT, that commit's own bench_rtl (exported with `git archive` into
 # build/bench-previous/COMMIT and built there once) takes its turn too.
-#   usage: bench/rtl/compare_previous.sh [REPS] [COMMIT]   (default 7, none)
+#   usage: bench/rtl/compare_previous.sh [COMMIT|none] [REPS]   (default none, 7)
 # This checkout's build/bin/bench_rtl must be built.
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/../.." && pwd)
-reps=${1:-7}
-commit=${2:-}
+commit=${1:-none}
+reps=${2:-7}
+[ "$commit" = none ] && commit=
 new=$root/build/bin/bench_rtl
 [ -x "$new" ] || { echo "$0: error: $new is missing (cmake --build --preset default)" >&2; exit 1; }
 old=
@@ -48,10 +49,11 @@ done
 stat() { tr ' ' '\n' | grep -v '^$' | sort -g | awk -v what="$1" '{ v[NR] = $1 }
   END { print (what == "min" ? v[1] : v[int((NR + 1) / 2)]) }'; }
 base=$(echo "${cpu[new.BM_RtlPaperCasePrevious]}" | stat min)
+base_med=$(echo "${cpu[new.BM_RtlPaperCasePrevious]}" | stat median)
 echo "bench_rtl, paper case (du = 4e-4, F = 400, N = 16, 928 clocks per tick), $reps alternating"
 echo "rounds, CPU time; M clocks/s counts every simulated clock (skipped idle ones included)"
 echo
-echo "| build | benchmark | fastest ms | M clocks/s | median ms | M clocks/s | x previous |"
+echo "| build | benchmark | fastest ms | M clocks/s | median ms | M clocks/s | x previous (fastest, median) |"
 echo "|---|---|---|---|---|---|---|"
 for key in "${keys[@]}"; do
   name=${key#*.}
@@ -59,6 +61,6 @@ for key in "${keys[@]}"; do
   [ "${key%%.*}" = old ] && label="$commit"
   lo=$(echo "${cpu[$key]}" | stat min)
   med=$(echo "${cpu[$key]}" | stat median)
-  python3 -c "n = ${cycles[$key]}; lo = $lo; med = $med; base = $base
-print('| $label | $name | %.1f | %.1f | %.1f | %.1f | %.2f |' % (lo, n / lo / 1e3, med, n / med / 1e3, base / lo))"
+  python3 -c "n = ${cycles[$key]}; lo = $lo; med = $med; base = $base; bm = $base_med
+print('| $label | $name | %.1f | %.1f | %.1f | %.1f | %.2f, %.2f |' % (lo, n / lo / 1e3, med, n / med / 1e3, base / lo, bm / med))"
 done
