@@ -18,7 +18,8 @@
 //   feed      DP_CMD_FEED during motion: take DP_SEM_PARAMS, read DP_PAR_FEED, release; then,
 //             as the firmware's MAIN calls service_command only between blocks (next_block,
 //             and after each IDLE wake-up while it waits), the new F waits until the core's
-//             MAIN is between blocks (!core_block_active) and is checked there as at cycle
+//             MAIN is between blocks (!core_block_active) and no tick's sample is
+//             outstanding (the firmware's MAIN never runs inside its ISR) and is checked as at cycle
 //             start (F = 0: DP_E_PARAM; F > DP_FEED_MAX or F (N + 1) / 2 > B - 1:
 //             DP_E_FEED_BUDGET, argument 0) and becomes the core's F; the core reads F in each
 //             tick's step 1, so it applies from the next tick, as the firmware's ISR reads
@@ -150,6 +151,14 @@ module bdda_dpram_engine #(
   reg reload_feed;  // the semaphore states serve DP_CMD_FEED, not DP_CMD_START
   reg feed_pending;  // a new F read, to apply between blocks
   reg sampled_since_tick;  // the ISR has emitted this tick's sample
+  // The firmware's MAIN runs only while its ISR does not: a block boundary reached inside a
+  // tick is seen by service_command after the ISR has posted the tick's sample. So the new F
+  // is checked only once MAIN has been between blocks since it was read (feed_boundary) and no
+  // tick's sample is outstanding (tick_open: a tick came while moving, its sample not yet
+  // taken; out_valid: one offered, not yet posted); a fatal DP_E_FEED_BUDGET then comes after
+  // the same samples as on the DSP (docs/fpga.md, feed override).
+  reg feed_boundary;
+  reg tick_open;
   reg [15:0] fatal_code, fatal_arg;
   reg [31:0] entries_seen;
   // Which block the core rejected: the segment processor checks a block two clocks after taking
@@ -184,7 +193,8 @@ module bdda_dpram_engine #(
   // What the dispatcher would do next (in priority order).
   wire running = !core_rst;
   wire do_reject = running && reject_seen;
-  wire do_feed = running && feed_pending && !core_block_active;
+  wire do_feed = running && feed_pending && (feed_boundary || !core_block_active) && !tick_open &&
+      !out_valid;
   wire do_moving = running && core_moving && dp_status == `DP_ST_FILLING;
   wire do_underrun = running && underruns != underruns_posted;
   wire do_sample = running && out_valid;
@@ -246,6 +256,9 @@ module bdda_dpram_engine #(
     if (tick) blk_wait_tick <= 1'b0;
     if (tick) sampled_since_tick <= 1'b0;
     else if (take_sample) sampled_since_tick <= 1'b1;
+    if (tick && core_moving) tick_open <= 1'b1;
+    else if (take_sample || !core_moving) tick_open <= 1'b0;
+    if (feed_pending && !core_block_active) feed_boundary <= 1'b1;
     entries_seen <= entries_written;
     if (!quiet_now) quiet <= {(QUIET_LOG2 + 1) {1'b0}};
     else if (quiet != QUIET_FULL) quiet <= quiet + 1'b1;
@@ -278,6 +291,8 @@ module bdda_dpram_engine #(
       dp_error         <= `DP_E_NONE;
       quiet            <= {(QUIET_LOG2 + 1) {1'b0}};
       sampled_since_tick <= 1'b0;
+      tick_open        <= 1'b0;
+      feed_boundary    <= 1'b0;
       req_we           <= 1'b0;
       req_sem          <= 1'b0;
       req_addr         <= 12'd0;
@@ -391,7 +406,8 @@ module bdda_dpram_engine #(
           state        <= S_DISPATCH;
         end
         S_FEED_CHECK: begin
-          feed_pending <= 1'b0;
+          feed_pending  <= 1'b0;
+          feed_boundary <= 1'b0;
           if (feed_word == 16'd0) fatal(`DP_E_PARAM, 16'd0);
           else if (feed_word > `DP_FEED_MAX || lag2 > LAG_MAX) fatal(`DP_E_FEED_BUDGET, 16'd0);
           else begin

@@ -126,18 +126,12 @@ TEST(FpgaFeedOverride, AnOverrideAboveTheRingBudgetStopsBothBoardsTheSameWay) {
   EXPECT_EQ(fpga.host.dsp_error, DP_E_FEED_BUDGET);
   EXPECT_EQ(fpga.host.dsp_error_arg, 0u);
   EXPECT_EQ(dsp.dsp_error_arg, 0u);
-  // The samples posted before the error are the DSP's: the FPGA's stream is a prefix of the
-  // DSP's, at most one sample shorter. Known difference (docs/fpga.md): the firmware's MAIN
-  // can reach the block boundary only after the ISR has returned, so the DSP has posted the
-  // sample of that tick before the fatal error; the FPGA's engine checks the feed at the
-  // boundary itself, which can fall inside the tick's walk, before that tick's sample.
+  // The same samples before the error: the firmware's MAIN sees the block boundary only after
+  // its ISR has posted the tick's sample, and the engine checks the new F only once no tick's
+  // sample is outstanding (docs/fpga.md, feed override).
   ASSERT_GT(fpga.samples.size(), 20u);
-  EXPECT_LE(fpga.samples.size(), dsp.samples.size());
-  EXPECT_GE(fpga.samples.size() + 1, dsp.samples.size());
-  const std::vector<HostSample> dsp_prefix(
-      dsp.samples.begin(), dsp.samples.begin() + static_cast<std::ptrdiff_t>(std::min(
-                                                     fpga.samples.size(), dsp.samples.size())));
-  EXPECT_EQ(first_divergence(trace_from(dsp_prefix), trace_from(fpga.samples)), "");
+  EXPECT_EQ(fpga.samples.size(), dsp.samples.size());
+  EXPECT_EQ(first_divergence(trace_from(dsp.samples), trace_from(fpga.samples)), "");
 }
 
 }  // namespace
