@@ -41,7 +41,10 @@ std::string board_class(const sc::HostReport& h, const std::string& iss_error) {
   if (!iss_error.empty()) return "iss_error";
   switch (h.stop) {
     case sc::HostStop::done:
-      return h.underruns > 0 ? "underrun" : "ok";
+      // An underrun is counted (DP_UNDERRUNS) and reported (DP_ERROR = DP_E_UNDERRUN, contract
+      // §5); a count the error word does not show is a fault of its own.
+      if (h.underruns == 0) return "ok";
+      return h.dsp_error == DP_E_UNDERRUN ? "underrun" : "underrun_unreported";
     case sc::HostStop::running:
       return "timeout";
     case sc::HostStop::dsp_error:
@@ -69,7 +72,7 @@ std::string board_class(const sc::HostReport& h, const std::string& iss_error) {
 }
 
 std::vector<std::string> protocol_seen(const sc::HostReport& h, const sc::MotionProgram& m,
-                                       const char* device) {
+                                       const regress::Case& c, const char* device) {
   std::vector<std::string> seen;
   const std::string d = device;
   if (h.start_time > sc_core::SC_ZERO_TIME) seen.push_back(d + " command DP_CMD_START");
@@ -77,8 +80,11 @@ std::vector<std::string> protocol_seen(const sc::HostReport& h, const sc::Motion
     seen.push_back(d + " command DP_CMD_ABORT");
   if (!m.feed_changes.empty() && m.feed_changes[0].at <= h.end_time)
     seen.push_back(d + " command DP_CMD_FEED");
+  // A bad command word the host sent (kinds bad_command; not a command of the protocol).
+  if (c.start_command != 0 || (c.extra_command != 0 && h.start_time > sc_core::SC_ZERO_TIME))
+    seen.push_back(d + " command bad_word");
   seen.push_back(d + " error " + error_name(h.dsp_error));
-  if (h.underruns > 0) seen.push_back(d + " error DP_E_UNDERRUN");
+  if (h.underruns > 0 && h.dsp_error != DP_E_UNDERRUN) seen.push_back(d + " error DP_E_UNDERRUN");
   return seen;
 }
 
@@ -89,6 +95,11 @@ sc::HostConfig host_config(const regress::Case& c) {
   h.poll_interval = sc_core::sc_time(c.board.poll_us, sc_core::SC_US);
   h.stop_draining_after = c.stop_draining_after;
   h.corrupt_block_counter_after = c.corrupt_after_blocks;
+  if (c.start_command != 0) h.start_command = static_cast<std::uint16_t>(c.start_command);
+  h.extra_command = static_cast<std::uint16_t>(c.extra_command);
+  h.extra_command_after_samples = static_cast<std::uint32_t>(c.extra_command_after_samples);
+  h.hold_blocks_after = c.hold_blocks_after;
+  h.hold_blocks_until_samples = static_cast<std::uint32_t>(c.hold_blocks_until_samples);
   // A host that stops draining (overflow cases) sees no progress until the sample ring is
   // full, 256 ticks later: the stall timeout must be longer than that.
   h.stall_timeout = sc_core::sc_time(100 + 300 * c.dt_ms, sc_core::SC_MS);
@@ -153,7 +164,7 @@ PathRun run_board_path(const Prepared& p, const RegressSettings& s) {
   run.outcome.trace = to_trace(r.samples);
   run.outcome.detail = dsp_verdict(r);
   run.pcs = hook.pcs();
-  run.protocol = protocol_seen(r.host, program, "DSP");
+  run.protocol = protocol_seen(r.host, program, c, "DSP");
   return run;
 }
 
@@ -171,7 +182,7 @@ PathRun run_fpga_path(const Prepared& p) {
   run.outcome.cls = board_class(r.host, "");
   run.outcome.trace = to_trace(r.samples);
   run.outcome.detail = host_verdict(r.host, r.simulated_seconds, "FPGA");
-  run.protocol = protocol_seen(r.host, program, "FPGA");
+  run.protocol = protocol_seen(r.host, program, c, "FPGA");
   return run;
 }
 
@@ -218,6 +229,14 @@ PathRun run_golden_path(const Prepared& p) {
   if (c.feed * (c.taps + 1) > 2 * 8191 || c.feed > 2048) {
     o.cls = "feed_budget";
     o.detail = "F (N + 1) / 2 > B - 1 = 8191 (docs/contract.md §5)";
+    return run;
+  }
+  if (const int bad = regress::bad_command_at(c)) {
+    o.cls = "bad_command";
+    o.detail = bad == 1 ? "cycle-start word " + std::to_string(c.start_command) +
+                              " is not DP_CMD_START or DP_CMD_ABORT (docs/dpram-protocol.md)"
+                        : "command " + std::to_string(c.extra_command) +
+                              " during motion is not DP_CMD_FEED or DP_CMD_ABORT";
     return run;
   }
   Point a = p.start;
@@ -321,7 +340,8 @@ std::vector<std::string> protocol_items() {
   std::vector<std::string> items;
   for (const char* device : {"DSP", "FPGA"}) {
     const std::string d = device;
-    for (const char* cmd : {"DP_CMD_START", "DP_CMD_FEED", "DP_CMD_ABORT"})
+    // bad_word: a word that is no command, or one that does not fit the state (bad_command).
+    for (const char* cmd : {"DP_CMD_START", "DP_CMD_FEED", "DP_CMD_ABORT", "bad_word"})
       items.push_back(d + " command " + cmd);
     for (const char* e : kErrorNames) items.push_back(d + " error " + e);
   }

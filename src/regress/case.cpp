@@ -53,6 +53,12 @@ nlohmann::json to_json(const Case& c) {
   j["feed_override"] = c.feed_override;
   j["corrupt_after_blocks"] = c.corrupt_after_blocks;
   j["stop_draining_after"] = c.stop_draining_after;
+  j["start_command"] = c.start_command;
+  j["extra_command"] = c.extra_command;
+  j["extra_command_after_samples"] = c.extra_command_after_samples;
+  j["hold_blocks_after"] = c.hold_blocks_after;
+  j["hold_blocks_until_samples"] = c.hold_blocks_until_samples;
+  j["firmware_fault"] = c.firmware_fault;
   j["fault"] = c.fault;
   return j;
 }
@@ -91,6 +97,13 @@ Case case_from_json(const nlohmann::json& j, const std::string& file) {
     c.feed_override = j.at("feed_override").get<std::int32_t>();
     c.corrupt_after_blocks = j.at("corrupt_after_blocks").get<std::int64_t>();
     c.stop_draining_after = j.at("stop_draining_after").get<std::int64_t>();
+    // Absent in the case files of older bdda versions: their defaults (no such fault).
+    c.start_command = j.value("start_command", 0);
+    c.extra_command = j.value("extra_command", 0);
+    c.extra_command_after_samples = j.value("extra_command_after_samples", std::int64_t{0});
+    c.hold_blocks_after = j.value("hold_blocks_after", std::int64_t{-1});
+    c.hold_blocks_until_samples = j.value("hold_blocks_until_samples", std::int64_t{0});
+    c.firmware_fault = j.value("firmware_fault", "");
     c.fault = j.value("fault", "");
     return c;
   } catch (const nlohmann::json::exception& e) {

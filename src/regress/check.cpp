@@ -22,6 +22,16 @@ std::string prefix_divergence(const Trace& reference, const Trace& actual) {
   return first_divergence(head, actual);
 }
 
+std::string head_divergence(const Trace& reference, const Trace& actual) {
+  if (actual.samples.size() < reference.samples.size())
+    return std::to_string(actual.samples.size()) + " samples, fewer than the reference's " +
+           std::to_string(reference.samples.size()) + " before the fault";
+  Trace head;
+  head.samples.assign(actual.samples.begin(),
+                      actual.samples.begin() + static_cast<long>(reference.samples.size()));
+  return first_divergence(reference, head);
+}
+
 Verdict judge(const Expected& expected, const Outcome& outcome) {
   Verdict v;
   v.cls = outcome.cls;
@@ -35,6 +45,8 @@ Verdict judge(const Expected& expected, const Outcome& outcome) {
     v.divergence = first_divergence(expected.reference, outcome.trace);
   else if (expected.check == Check::kPrefix)
     v.divergence = prefix_divergence(expected.reference, outcome.trace);
+  else if (expected.check == Check::kHead)
+    v.divergence = head_divergence(expected.reference, outcome.trace);
   v.pass = v.cls == v.expected_cls && v.divergence.empty();
   return v;
 }

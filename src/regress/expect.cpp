@@ -18,6 +18,8 @@ const char* to_string(Check c) {
       return "equal";
     case Check::kPrefix:
       return "prefix";
+    case Check::kHead:
+      return "head";
     case Check::kNone:
       return "none";
   }
@@ -37,6 +39,31 @@ bool oversize(const Point& a, const Point& b) {
   for (int i = 0; i < 3; ++i)
     if (std::llabs(static_cast<long long>(b[i]) - a[i]) > kMaxBlockDelta) return true;
   return false;
+}
+}  // namespace
+
+int bad_command_at(const Case& c) {
+  // DP_CMD_START 1, DP_CMD_FEED 2, DP_CMD_ABORT 3 (docs/dpram-protocol.md "Mailboxes"): before
+  // cycle start only START and ABORT fit, during motion only FEED and ABORT.
+  if (c.start_command != 0 && c.start_command != 1 && c.start_command != 3) return 1;
+  if (c.extra_command != 0 && c.extra_command != 2 && c.extra_command != 3) return 2;
+  return 0;
+}
+
+namespace {
+// The first tick at which a host that withholds every block after the first `held` ones makes
+// the ring run dry (kind `starve`, docs/regress.md): the ring then holds E = the entries of those
+// blocks; while E - r_raw >= F every tick takes F (contract §4 step 1), so the first underrun is
+// the first t with E - (t - 1) F < F, t = floor(E / F) + 1.
+std::size_t first_underrun_tick(const Point& start, const std::vector<Point>& blocks,
+                                std::size_t held, std::int32_t feed) {
+  std::int64_t entries = 0;
+  Point a = start;
+  for (std::size_t i = 0; i < held && i < blocks.size(); ++i) {
+    entries += block_geometry(a, blocks[i]).length;
+    a = blocks[i];
+  }
+  return static_cast<std::size_t>(entries / feed) + 1;
 }
 }  // namespace
 
@@ -133,7 +160,30 @@ Expected expected(const Prepared& p, const std::string& path) {
     }
     return e;
   }
+  if (const int bad = bad_command_at(c)) {
+    // Both boards refuse it with DP_E_COMMAND; the golden path applies the same rule of the
+    // protocol. A bad cycle-start word comes before any sample; one during motion stops the
+    // motion at a time that depends on the timing (a prefix).
+    if (board || path == "golden") {
+      e.cls = "bad_command";
+      if (bad == 1)
+        e.reference = Trace{};
+      else
+        e.check = board ? Check::kPrefix : Check::kNone;
+    }
+    return e;
+  }
   if (!board) return e;
+  if (c.hold_blocks_after >= 0) {
+    // The ring runs dry at tick t_u: counted, reported (DP_ERROR = DP_E_UNDERRUN), not fatal;
+    // the samples before t_u are the golden ones, what follows depends on when the blocks come.
+    const auto tu = first_underrun_tick(p.start, p.blocks,
+                                        static_cast<std::size_t>(c.hold_blocks_after), c.feed);
+    e.cls = "underrun";
+    e.check = Check::kHead;
+    e.reference.samples.resize(std::min(e.reference.samples.size(), tu - 1));
+    return e;
+  }
   if (c.abort_after_us > 0) {
     e.cls = "aborted";
     e.check = Check::kPrefix;

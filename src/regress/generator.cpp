@@ -208,6 +208,50 @@ std::string bad_gcode(Random& r, Case& c) {
   }
 }
 
+// A host that sends a command word that does not fit (docs/dpram-protocol.md "When the DSP
+// acts"): before cycle start only DP_CMD_START (1) and DP_CMD_ABORT (3) fit, during motion only
+// DP_CMD_FEED (2) and DP_CMD_ABORT; anything else, or an unknown word, is DP_E_COMMAND.
+void bad_command_case(Random& r, Case& c) {
+  c.kind = "bad_command";
+  draw_taps_and_feed(r, c, 4);
+  const auto ticks = r.uniform(20, 60);
+  Point p = random_start(r);
+  c.gcode = header(p);
+  p[1] += static_cast<std::int32_t>(c.feed * ticks);  // at least `ticks` ticks of motion
+  c.gcode += g01(p) + "M30\n";
+  const std::int32_t unknown = static_cast<std::int32_t>(r.uniform(4, 0xFFFF));
+  if (r.chance(0.3)) {
+    c.start_command = r.chance(0.5) ? 2 : unknown;  // instead of DP_CMD_START: no motion
+  } else {
+    c.extra_command = r.chance(0.5) ? 1 : unknown;  // DP_CMD_START again, during motion
+    c.extra_command_after_samples = r.uniform(0, ticks / 2);
+  }
+}
+
+// A host that stalls feeding: it sends the first block (4 200-8 000 entries: at least B/2, so
+// the motion starts) and withholds the second until the ring has run dry. The ring holds E1
+// entries and MAIN is ahead of the ISR, so the first underrun is at tick t_u = floor(E1 / F) + 1
+// (contract §4 step 1: r_raw = (t - 1) F before it); the host sends the rest at the earliest
+// after tick t_u + 1 (docs/regress.md, kind `starve`).
+void starve_case(Random& r, Case& c) {
+  c.kind = "starve";
+  c.taps = 1 << r.uniform(0, 4);
+  const std::int32_t max =
+      std::min(ring_lag_feed_max(c.taps), dsp_speed_feed_max(c.board.dsp_clock_mhz, c.dt_ms));
+  c.feed = static_cast<std::int32_t>(r.uniform(std::min<std::int32_t>(200, max), max));
+  Point p = random_start(r);
+  c.gcode = header(p);
+  const auto e1 = r.uniform(4200, 8000);
+  const int a = static_cast<int>(r.uniform(0, 2));
+  p[a] += static_cast<std::int32_t>(r.chance(0.5) ? e1 : -e1);  // one axis: l = |delta|
+  c.gcode += g01(p);
+  const int b = static_cast<int>(r.uniform(0, 2));
+  p[b] += static_cast<std::int32_t>(r.uniform(500, 3000));
+  c.gcode += g01(p) + "M30\n";
+  c.hold_blocks_after = 1;
+  c.hold_blocks_until_samples = e1 / c.feed + 2 + r.uniform(0, 5);
+}
+
 }  // namespace
 
 Case generate_case(std::uint64_t seed, std::uint64_t k) {
@@ -227,10 +271,14 @@ Case generate_case(std::uint64_t seed, std::uint64_t k) {
     c.gcode = header(p);
     p[0] += static_cast<std::int32_t>(r.uniform(8192 + 100, 8192 + 4000));
     c.gcode += g01(p) + "M30\n";
-  } else if (pick < 26) {
+  } else if (pick < 20) {
     c.kind = "g01";
     draw_taps_and_feed(r, c);
     c.gcode = program(r, c, static_cast<int>(r.uniform(1, 6)), 0, r.uniform(3, 40));
+  } else if (pick < 23) {
+    bad_command_case(r, c);
+  } else if (pick < 26) {
+    starve_case(r, c);
   } else if (pick < 30) {
     c.kind = "feed_override";
     draw_taps_and_feed(r, c, 4);

@@ -34,7 +34,7 @@ json read_json(const fs::path& p) {
 }
 
 Check check_from(const std::string& s, const std::string& file, int line) {
-  for (Check c : {Check::kEqual, Check::kPrefix, Check::kNone})
+  for (Check c : {Check::kEqual, Check::kPrefix, Check::kHead, Check::kNone})
     if (s == to_string(c)) return c;
   throw InputError(file, line, 0, "unknown check '" + s + "'");
 }

@@ -46,6 +46,19 @@ struct Case {
   std::int32_t feed_override = 0;
   std::int64_t corrupt_after_blocks = -1;  // host publishes a bad DP_BLK_WR then (-1: never)
   std::int64_t stop_draining_after = -1;   // host stops taking samples then (-1: never)
+  // A bad command (docs/dpram-protocol.md "When the DSP acts"): the cycle-start word the host
+  // sends instead of DP_CMD_START (0: DP_CMD_START), or a word it sends once the trace holds
+  // extra_command_after_samples samples (0: none).
+  std::int32_t start_command = 0;
+  std::int32_t extra_command = 0;
+  std::int64_t extra_command_after_samples = 0;
+  // A host that stalls feeding: after hold_blocks_after blocks it sends no more until the trace
+  // holds hold_blocks_until_samples samples, so the DSP's ring runs dry (-1: never).
+  std::int64_t hold_blocks_after = -1;
+  std::int64_t hold_blocks_until_samples = 0;
+  // A firmware fault switch (`#ifdef FAULT_...` of firmware/bdda.asm, docs/faults.md) the DSP
+  // board's firmware is assembled with ("": none).
+  std::string firmware_fault;
   std::string fault;  // test seam: the path whose samples are perturbed (docs/regress.md)
 
   std::string name() const;  // case-SEED-INDEX

@@ -34,6 +34,9 @@ void inject_fault(Trace& trace);
 // Where `actual` stops being a prefix of `reference`, as a sentence; empty when it is one.
 std::string prefix_divergence(const Trace& reference, const Trace& actual);
 
+// Where the first samples of `actual` stop equalling `reference` (all of which it must have).
+std::string head_divergence(const Trace& reference, const Trace& actual);
+
 Verdict judge(const Expected& expected, const Outcome& outcome);
 nlohmann::json to_json(const Verdict& v);
 

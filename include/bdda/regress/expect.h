@@ -18,6 +18,7 @@ inline const std::vector<std::string> kPaths = {"golden", "board", "rtl", "fpga"
 enum class Check {
   kEqual,   // the path's samples equal the reference
   kPrefix,  // they are a prefix of it (a fault stopped the path)
+  kHead,    // the reference is a prefix of them (the trace up to a non-fatal fault)
   kNone,    // no trace check (the class says it all)
 };
 const char* to_string(Check c);
@@ -46,6 +47,10 @@ Expected expected(const Prepared& p, const std::string& path);
 // The golden trace of start + blocks as given (no splitting: every block within contract §2).
 Trace golden_of_blocks(const Point& start, const std::vector<Point>& blocks, std::int32_t feed,
                        int taps);
+// The host's commands of a case that do not fit the controller's state (docs/dpram-protocol.md
+// "When the DSP acts"): 0 none, 1 the cycle-start word, 2 the command sent during motion.
+int bad_command_at(const Case& c);
+
 // Index of the first block whose axis delta from its predecessor exceeds 32767, or -1.
 int first_oversize_block(const Point& start, const std::vector<Point>& blocks);
 // The RTL's rule for an oversize block (docs/fpga.md "MAIN"): dropped, the position stays.
