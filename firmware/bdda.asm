@@ -34,7 +34,7 @@
 #endif
 #define WAIT_VALUE (0x21AD6B42 | (DPRAM_WAIT_STATES << 2))
 #define IRQ2_EDGE 0x4              /* MODE2.IRQ2E: the timer pulse is an edge */
-#define IMASK_IRQS 0xC0            /* IRQ2I (bit 6, timer) and IRQ1I (bit 7, mailbox) */
+#define IMASK_IRQS 0xC8            /* IRQ2I (bit 6, timer), IRQ1I (bit 7, mailbox), SOVFI (bit 3) */
 #define IRPTEN 0x1000              /* MODE1 bit 12 */
 
 /* Internal memory: 48-bit code in block 0; in block 1 the ring buffer, then the variables. */
@@ -77,10 +77,14 @@
         NOP; NOP; NOP; NOP;                 /* 0x00 EMUI */
         NOP; JUMP start; NOP; NOP;          /* 0x04 RSTI */
         NOP; NOP; NOP; NOP;                 /* 0x08 reserved */
-        RTI; NOP; NOP; NOP;                 /* 0x0C SOVFI */
+        JUMP stack_overflow; NOP; NOP; NOP; /* 0x0C SOVFI: a stack overflowed, fatal */
         RTI; NOP; NOP; NOP;                 /* 0x10 TMZHI (internal timer, unused) */
         RTI; NOP; NOP; NOP;                 /* 0x14 VIRPTI */
+#if defined(FAULT_ILLEGAL_OPCODE) || defined(FAULT_PC_STACK_OVERFLOW) || defined(FAULT_LOOP_STACK_OVERFLOW)
+        JUMP fault_tick; NOP; NOP; NOP;     /* 0x18 IRQ2I: the fault injection below first */
+#else
         JUMP timer_isr; NOP; NOP; NOP;      /* 0x18 IRQ2I: the board's 2 ms timer */
+#endif
         JUMP mailbox_isr; NOP; NOP; NOP;    /* 0x1C IRQ1I: DPRAM INT_R */
         RTI; NOP; NOP; NOP;                 /* 0x20 IRQ0I */
         RTI; NOP; NOP; NOP;                 /* 0x24 reserved */
@@ -548,6 +552,16 @@ halt:
         IDLE;
         JUMP halt;
 
+/* A stack overflowed (SOVFI, sharc.md §7: PC stack full, or a status or loop stack push past
+ * its depth): the next return or loop end would use a lost entry, so the motion stops with
+ * DP_E_STACK_OVERFLOW, arg = STKY bits 16-31 (PCFL, SSOV, LSOV say which stack). The firmware
+ * never nests that deep; docs/faults.md injects it with the FAULT_ switches below. */
+stack_overflow:
+        R1 = STKY;
+        R1 = FEXT R1 BY 16:16;
+        R0 = DP_E_STACK_OVERFLOW;
+        JUMP fatal;
+
 /* ==== Timer ISR: feed filter and selection, one run per tick (contract §4) ================ */
 timer_isr:
         R8 = DM(v_state);
@@ -714,5 +728,60 @@ mailbox_isr:
         R8 = DM(DP(DP_MBOX_TO_DSP));
         DM(v_cmd) = R8;
         RTI;
+
+/* ==== Fault injection (docs/faults.md; never in the shipped firmware) ====================
+ * -D FAULT_ILLEGAL_OPCODE, FAULT_PC_STACK_OVERFLOW or FAULT_LOOP_STACK_OVERFLOW: from the timer
+ * tick that finds the motion running with FAULT_AFTER_TICKS samples produced on, the ISR runs
+ * into the fault instead of its work. Placed after all other code and entered through the IRQ2I vector, so that every
+ * other instruction keeps its address (the campaign's firmware coverage maps them). */
+#if defined(FAULT_ILLEGAL_OPCODE) || defined(FAULT_PC_STACK_OVERFLOW) || defined(FAULT_LOOP_STACK_OVERFLOW)
+#ifndef FAULT_AFTER_TICKS
+#define FAULT_AFTER_TICKS 3
+#endif
+fault_tick:
+        R8 = DM(v_state);                       /* only during motion, so that a motion of */
+        R9 = DP_ST_MOVING;                      /* at most FAULT_AFTER_TICKS ticks ends DONE */
+        COMP(R8, R9);
+        IF NE JUMP timer_isr;
+        R8 = DM(v_ticks);
+        R9 = FAULT_AFTER_TICKS;
+        COMP(R8, R9);
+        IF LT JUMP timer_isr;
+#ifdef FAULT_ILLEGAL_OPCODE
+        R8 = 0xFFFFFFFF; PX2 = R8;              /* 0xFFFFFFFFFFFF decodes to no instruction */
+        R8 = 0xFFFF; PX1 = R8;                  /* (type 10 without a condition) */
+        PM(fault_slot) = PX;
+        JUMP fault_slot;
+        NOP;
+fault_slot:
+        NOP;                                    /* overwritten above before it runs */
+#endif
+#ifdef FAULT_PC_STACK_OVERFLOW
+        BIT SET MODE1 0x800;                    /* NESTM: SOVFI outranks IRQ2I and nests */
+        NOP;
+fault_recurse:
+        CALL fault_recurse;                     /* 30 deep fills the PC stack: SOVFI */
+#endif
+#ifdef FAULT_LOOP_STACK_OVERFLOW
+        BIT SET MODE1 0x800;
+        NOP;
+        LCNTR = 2, DO fault_l1 UNTIL LCE;
+        LCNTR = 2, DO fault_l2 UNTIL LCE;
+        LCNTR = 2, DO fault_l3 UNTIL LCE;
+        LCNTR = 2, DO fault_l4 UNTIL LCE;
+        LCNTR = 2, DO fault_l5 UNTIL LCE;
+        LCNTR = 2, DO fault_l6 UNTIL LCE;
+        LCNTR = 2, DO fault_l7 UNTIL LCE;       /* the 7th level: past the loop stack's 6 */
+        NOP;
+fault_l7:       NOP;
+fault_l6:       NOP;
+fault_l5:       NOP;
+fault_l4:       NOP;
+fault_l3:       NOP;
+fault_l2:       NOP;
+fault_l1:       NOP;
+        RTI;
+#endif
+#endif
 
 .ENDSEG;

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <deque>
 #include <filesystem>
 #include <fstream>
@@ -69,8 +70,11 @@ struct Child {
   std::string file;
 };
 
-Child start_child(const Prepared& p, const std::string& path, const RegressSettings& settings) {
+Child start_child(const Prepared& p, const std::string& path, RegressSettings& settings) {
   static std::uint64_t serial = 0;
+  // A case's firmware fault switch needs its own image, assembled here in the parent.
+  if (path == "board")
+    bdda::cli::regress_firmware(settings, p.c.board.wait_states, p.c.firmware_fault);
   Child c;
   c.file =
       (fs::temp_directory_path() / fmt::format("bdda_regress_{}_{}.json", ::getpid(), serial++))
@@ -116,7 +120,7 @@ PathRun finish_child(const Child& c, int status) {
 }
 
 // Runs one path of one case now (blocking): for --replay and the shrinker.
-PathRun run_now(const Prepared& p, const std::string& path, const RegressSettings& settings) {
+PathRun run_now(const Prepared& p, const std::string& path, RegressSettings& settings) {
   const Child c = start_child(p, path, settings);
   int status = 0;
   waitpid(c.pid, &status, 0);
@@ -321,13 +325,87 @@ std::vector<std::string> firmware_mutations() {
   return names;
 }
 
-// --mutations: a campaign of the board path per firmware mutation, stopped at its first failing
-// case (the mutation is caught); survivors are listed.
+// The mutations outside the firmware, switched at run time by BDDA_MUTATION (docs/regress.md
+// "Mutation score"), with the path whose campaign runs them: the host's split rule
+// (src/golden/blocks.cpp, caught by the golden path's contract §2 check) and the FPGA board's
+// DPRAM engine (`$test$plusargs` in rtl/fpga/bdda_dpram_engine.v).
+const std::vector<std::pair<std::string, std::string>> kSeamMutations = {
+    {"MUT_HOST_SPLIT_TRUNCATE", "golden"},
+    {"MUT_HOST_SPLIT_EXTRA_BLOCK", "golden"},
+    {"MUT_FPGA_NO_STREAM_CHECK", "fpga"},
+    {"MUT_FPGA_UNDERRUN_UNREPORTED", "fpga"},
+};
+
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return q + "'";
+}
+
+// One seam mutation: a campaign of its path in a new bdda process with BDDA_MUTATION set (the
+// split rule is read once per process), stopped at its first failing case. Returns the first
+// failing case record, or null.
+nlohmann::json run_seam_mutant(const RegressArgs& base, const std::string& name,
+                               const std::string& path) {
+  const fs::path dir = fs::path(base.out) / "mutants" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string cmd =
+      "BDDA_MUTATION=" + name + " " + shell_quote(fs::read_symlink("/proc/self/exe").string()) +
+      " regress" +
+      fmt::format(" --count {} --seed {} --jobs {}", base.count, base.seed, base.jobs) +
+      " --paths " + path + " --stop-on-failure --shrink-runs 0 --out " + shell_quote(dir.string()) +
+      " > " + shell_quote((dir / "log.txt").string()) + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  if (!WIFEXITED(status) || (WEXITSTATUS(status) != 0 && WEXITSTATUS(status) != 1))
+    throw std::runtime_error("the mutant campaign of " + name + " did not run (see " +
+                             (dir / "log.txt").string() + ")");
+  std::ifstream in(dir / "cases.jsonl");
+  for (std::string line; std::getline(in, line);) {
+    const auto rec = nlohmann::json::parse(line);
+    if (!rec.at("pass").get<bool>()) return rec;
+  }
+  return nullptr;
+}
+
+// --mutations: a campaign of the board path per firmware mutation, and of its path per seam
+// mutation, stopped at its first failing case (the mutation is caught); survivors are listed.
 void run_mutations(const RegressArgs& base) {
-  const auto names = firmware_mutations();
+  auto names = firmware_mutations();
+  const std::size_t firmware_count = names.size();
+  for (const auto& m : kSeamMutations) names.push_back(m.first);
   nlohmann::json table = nlohmann::json::array();
   std::size_t caught = 0;
-  for (const auto& name : names) {
+  for (std::size_t i = firmware_count; i < names.size(); ++i) {
+    const auto& [name, path] = kSeamMutations[i - firmware_count];
+    const auto rec = run_seam_mutant(base, name, path);
+    const bool hit = !rec.is_null();
+    caught += hit ? 1 : 0;
+    nlohmann::json how = nullptr;
+    if (hit) {
+      const auto& v = rec.at("paths").at(path);
+      how = "class " + v.at("class").get<std::string>() + " (expected " +
+            v.at("expected_class").get<std::string>() + ")" +
+            (v.at("divergence").is_null() ? "" : "; " + v.at("divergence").get<std::string>()) +
+            (v.at("class") == "split_rule" ? "; " + v.at("detail").get<std::string>() : "");
+    }
+    const std::string by = hit ? fmt::format("case-{}-{}", rec.at("seed").get<std::uint64_t>(),
+                                             rec.at("index").get<std::uint64_t>())
+                               : "";
+    table.push_back({{"mutation", name},
+                     {"path", path},
+                     {"caught", hit},
+                     {"by_case", hit ? nlohmann::json(by) : nlohmann::json(nullptr)},
+                     {"kind", hit ? rec.at("kind") : nlohmann::json(nullptr)},
+                     {"how", how}});
+    std::cout << fmt::format("{:<30} {}", name,
+                             hit ? "caught by " + by + " (" + rec.at("kind").get<std::string>() +
+                                       ") on " + path
+                                 : std::string("SURVIVED"))
+              << std::endl;
+  }
+  for (std::size_t i = 0; i < firmware_count; ++i) {
+    const auto& name = names[i];
     RegressArgs args = base;
     args.firmware_defines.push_back(name);
     args.stop_on_failure = true;
@@ -344,6 +422,7 @@ void run_mutations(const RegressArgs& base) {
     const auto& v = first ? first->paths.at("board") : Verdict{};
     table.push_back(
         {{"mutation", name},
+         {"path", "board"},
          {"caught", first != nullptr},
          {"cases_run", records.size()},
          {"by_case", first ? nlohmann::json(first->c.name()) : nlohmann::json(nullptr)},
@@ -351,7 +430,7 @@ void run_mutations(const RegressArgs& base) {
          {"how", first ? nlohmann::json("class " + v.cls + " (expected " + v.expected_cls + ")" +
                                         (v.divergence.empty() ? "" : "; " + v.divergence))
                        : nlohmann::json(nullptr)}});
-    std::cout << fmt::format("{:<24} {}", name,
+    std::cout << fmt::format("{:<30} {}", name,
                              first ? "caught by " + first->c.name() + " (" + first->c.kind + ")"
                                    : std::string("SURVIVED"))
               << std::endl;
@@ -364,8 +443,9 @@ void run_mutations(const RegressArgs& base) {
              .dump(1)
       << "\n";
   std::cout << fmt::format(
-                   "bdda regress --mutations: {} of {} firmware mutations caught ({:.1f} %)",
-                   caught, names.size(), score)
+                   "bdda regress --mutations: {} of {} mutations caught ({:.1f} %; {} firmware, "
+                   "{} host split rule and FPGA DPRAM engine)",
+                   caught, names.size(), score, firmware_count, names.size() - firmware_count)
             << "\n";
   bdda::cli::exit_code() = caught == names.size() ? 0 : 1;
 }

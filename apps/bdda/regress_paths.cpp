@@ -30,7 +30,7 @@ constexpr std::uint32_t kPmWords = 0x5000;
 const char* const kErrorNames[] = {
     "DP_E_NONE",     "DP_E_BLOCK_OVERSIZE", "DP_E_BLOCK_STREAM", "DP_E_SAMPLE_OVERFLOW",
     "DP_E_UNDERRUN", "DP_E_FEED_BUDGET",    "DP_E_PARAM",        "DP_E_COMMAND",
-    "DP_E_ABORTED"};
+    "DP_E_ABORTED",  "DP_E_STACK_OVERFLOW"};
 
 std::string error_name(unsigned code) {
   return code < std::size(kErrorNames) ? kErrorNames[code] : "DP_E_" + std::to_string(code);
@@ -38,7 +38,11 @@ std::string error_name(unsigned code) {
 
 // The error class of a board run (docs/regress.md), from how the host ended.
 std::string board_class(const sc::HostReport& h, const std::string& iss_error) {
-  if (!iss_error.empty()) return "iss_error";
+  // The ISS refuses a word that decodes to no instruction (sharc::iss::Error "illegal
+  // instruction: ..."); any other ISS stop is an iss_error.
+  if (!iss_error.empty())
+    return iss_error.find("illegal instruction") != std::string::npos ? "illegal_opcode"
+                                                                      : "iss_error";
   switch (h.stop) {
     case sc::HostStop::done:
       // An underrun is counted (DP_UNDERRUNS) and reported (DP_ERROR = DP_E_UNDERRUN, contract
@@ -63,6 +67,8 @@ std::string board_class(const sc::HostReport& h, const std::string& iss_error) {
           return "bad_command";
         case DP_E_ABORTED:
           return "aborted";
+        case DP_E_STACK_OVERFLOW:
+          return "stack_overflow";
         default:
           return "dsp_error_" + std::to_string(h.dsp_error);
       }
@@ -152,7 +158,7 @@ PathRun run_board_path(const Prepared& p, const RegressSettings& s) {
   config.host = host_config(c);
   const auto program = host_program(p);
   PcHook hook;
-  const auto it = s.firmware.find(c.board.wait_states);
+  const auto it = s.firmware.find({c.board.wait_states, c.firmware_fault});
   if (it == s.firmware.end()) throw std::logic_error("regress: firmware image not prepared");
   const auto r =
       sc::run_board(config, program, it->second, time_limit(config.timer_period, p.golden_ticks),
@@ -214,6 +220,37 @@ PathRun run_rtl_path(const Prepared& p) {
   return run;
 }
 
+// The host's block stream against contract §2, derived again here: a move P -> Q with
+// m = max |delta| is sent as k = ceil(m / 32767) blocks ending at P + rnd(delta j / k), j = 1..k,
+// rnd half away from zero. Returns the first difference in words, or "".
+std::string split_rule_violation(const Program& program, const std::vector<Point>& blocks) {
+  std::size_t b = 0;
+  for (std::size_t m = 1; m < program.points.size(); ++m) {
+    const Point& p = program.points[m - 1];
+    const Point& q = program.points[m];
+    std::int64_t d[3], most = 0;
+    for (int i = 0; i < 3; ++i) {
+      d[i] = static_cast<std::int64_t>(q[i]) - p[i];
+      most = std::max<std::int64_t>(most, d[i] < 0 ? -d[i] : d[i]);
+    }
+    std::int64_t k = most / kMaxBlockDelta + (most % kMaxBlockDelta != 0 ? 1 : 0);
+    if (k == 0) k = 1;
+    for (std::int64_t j = 1; j <= k; ++j, ++b) {
+      Point want;
+      for (int i = 0; i < 3; ++i) {
+        const std::int64_t n = (d[i] < 0 ? -d[i] : d[i]) * j;
+        std::int64_t r = n / k;
+        if (2 * (n % k) >= k) ++r;  // half away from zero
+        want[i] = static_cast<std::int32_t>(p[i] + (d[i] < 0 ? -r : r));
+      }
+      if (b >= blocks.size() || blocks[b] != want)
+        return "block " + std::to_string(b) + " (move " + std::to_string(m) + ", part " +
+               std::to_string(j) + " of " + std::to_string(k) + ") is not the §2 split point";
+    }
+  }
+  return b == blocks.size() ? "" : "more blocks than the §2 split of the program";
+}
+
 // The golden path checks the model against the contract's own invariants (docs/contract.md §2-§4)
 // rather than against itself.
 PathRun run_golden_path(const Prepared& p) {
@@ -238,6 +275,14 @@ PathRun run_golden_path(const Prepared& p) {
                         : "command " + std::to_string(c.extra_command) +
                               " during motion is not DP_CMD_FEED or DP_CMD_ABORT";
     return run;
+  }
+  if (!c.has_raw_blocks) {
+    const std::string split = split_rule_violation(*p.program, p.blocks);
+    if (!split.empty()) {
+      o.cls = "split_rule";
+      o.detail = split + " (docs/contract.md §2)";
+      return run;
+    }
   }
   Point a = p.start;
   for (std::size_t i = 0; i < p.blocks.size(); ++i) {
@@ -275,12 +320,15 @@ PathRun run_golden_path(const Prepared& p) {
 
 }  // namespace
 
-const sharc::Image& regress_firmware(RegressSettings& settings, int wait_states) {
-  auto it = settings.firmware.find(wait_states);
+const sharc::Image& regress_firmware(RegressSettings& settings, int wait_states,
+                                     const std::string& fault) {
+  const auto key = std::make_pair(wait_states, fault);
+  auto it = settings.firmware.find(key);
   if (it != settings.firmware.end()) return it->second;
   auto defines = settings.firmware_defines;
   defines.emplace_back("DPRAM_WAIT_STATES", std::to_string(wait_states));
-  return settings.firmware.emplace(wait_states, firmware_image("", defines)).first->second;
+  if (!fault.empty()) defines.emplace_back(fault, "1");
+  return settings.firmware.emplace(key, firmware_image("", defines)).first->second;
 }
 
 PathRun run_path(const Prepared& p, const std::string& path, const RegressSettings& settings) {
@@ -343,7 +391,9 @@ std::vector<std::string> protocol_items() {
     // bad_word: a word that is no command, or one that does not fit the state (bad_command).
     for (const char* cmd : {"DP_CMD_START", "DP_CMD_FEED", "DP_CMD_ABORT", "bad_word"})
       items.push_back(d + " command " + cmd);
-    for (const char* e : kErrorNames) items.push_back(d + " error " + e);
+    for (const char* e : kErrorNames)
+      // The FPGA has no stacks: DP_E_STACK_OVERFLOW is the DSP's alone.
+      if (d == "DSP" || std::string(e) != "DP_E_STACK_OVERFLOW") items.push_back(d + " error " + e);
   }
   return items;
 }

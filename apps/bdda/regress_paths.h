@@ -17,15 +17,18 @@
 namespace bdda::cli {
 
 struct RegressSettings {
-  // Firmware images by DPRAM wait states (assembled before forking, once per campaign).
-  std::map<int, sharc::Image> firmware;
+  // Firmware images by DPRAM wait states and firmware fault switch ("" none; assembled before
+  // forking, once per campaign).
+  std::map<std::pair<int, std::string>, sharc::Image> firmware;
   // -D switches for the firmware (mutations, docs/regress.md); part of every assembly.
   std::vector<std::pair<std::string, std::string>> firmware_defines;
   bool firmware_coverage = true;  // collect the PM addresses the DSP executes
 };
 
-// The image for `wait_states` (assembles it on first use: call in the parent).
-const sharc::Image& regress_firmware(RegressSettings& settings, int wait_states);
+// The image for `wait_states` and the case's `fault` switch (FAULT_..., docs/faults.md; ""
+// none); assembles it on first use: call in the parent.
+const sharc::Image& regress_firmware(RegressSettings& settings, int wait_states,
+                                     const std::string& fault = "");
 
 // What a path run returns: the outcome, the DSP's executed PM addresses (board), and the
 // DPRAM protocol items seen ("command:START", "error:DP_E_ABORTED", ...).

@@ -181,6 +181,22 @@ module bdda_dpram_engine #(
     endcase
   end
 
+  // Mutation switches of `bdda regress --mutations` (docs/regress.md "Mutation score"): each is
+  // off unless the simulation gets the plusarg of its name (BDDA_MUTATION=MUT_FPGA_...); the
+  // synthesized design never has them.
+`ifdef SYNTHESIS
+  wire mut_no_stream_check = 1'b0;
+  wire mut_underrun_unreported = 1'b0;
+`else
+  reg mut_no_stream_check, mut_underrun_unreported;
+  initial begin
+    mut_no_stream_check = 1'b0;
+    mut_underrun_unreported = 1'b0;
+    if ($test$plusargs("MUT_FPGA_NO_STREAM_CHECK")) mut_no_stream_check = 1'b1;
+    if ($test$plusargs("MUT_FPGA_UNDERRUN_UNREPORTED")) mut_underrun_unreported = 1'b1;
+  end
+`endif
+
   // What the dispatcher would do next (in priority order).
   wire running = !core_rst;
   wire do_reject = running && reject_seen;
@@ -354,7 +370,7 @@ module bdda_dpram_engine #(
           access(1'b1, 1'b0, `DP_STATUS, `DP_ST_MOVING, S_DISPATCH);
         end else if (do_underrun) begin
           underruns_posted <= underruns;
-          underrun_error_due <= dp_error == `DP_E_NONE;
+          underrun_error_due <= dp_error == `DP_E_NONE && !mut_underrun_unreported;
           access(1'b1, 1'b0, `DP_UNDERRUNS, underruns_word, S_DISPATCH);
         end else if (underrun_error_due) begin
           underrun_error_due <= 1'b0;
@@ -405,7 +421,8 @@ module bdda_dpram_engine #(
         if (blk_occupancy == 16'd0) begin
           blk_wait_tick <= 1'b1;
           state         <= S_DISPATCH;
-        end else if (blk_occupancy > `DP_BLK_RING_SLOTS) fatal(`DP_E_BLOCK_STREAM, blk_rd);
+        end else if (blk_occupancy > `DP_BLK_RING_SLOTS && !mut_no_stream_check)
+          fatal(`DP_E_BLOCK_STREAM, blk_rd);
         else begin
           blk_i <= 3'd0;
           state <= S_BLK_READ;
@@ -428,7 +445,7 @@ module bdda_dpram_engine #(
         end
         S_END_CHECK: begin  // a block past NBLOCKS breaks the stream
           end_checked <= 1'b1;
-          if (blk_occupancy != 16'd0) fatal(`DP_E_BLOCK_STREAM, blk_rd);
+          if (blk_occupancy != 16'd0 && !mut_no_stream_check) fatal(`DP_E_BLOCK_STREAM, blk_rd);
           else state <= S_DISPATCH;
         end
 

@@ -10,6 +10,9 @@
 // (the order above matters)
 #include "fpga/fpga_bdda.h"
 
+#include <cstdlib>
+#include <cstring>
+
 #include <string>
 
 #include "idt7024/dpram_access.h"
@@ -38,7 +41,17 @@ void trace_into(Vbdda_board_top& top, VerilatedFstC& fst) {
 #endif
 
 struct FpgaBdda::Model {
-  explicit Model(bool tracing) { context.traceEverOn(tracing); }
+  explicit Model(bool tracing) {
+    context.traceEverOn(tracing);
+    // The mutation switches of rtl/fpga are plusargs (docs/regress.md "Mutation score"):
+    // BDDA_MUTATION=MUT_FPGA_... turns one on; without it the model has none. (Verilator needs
+    // the arguments before the model's first $test$plusargs, even when there are none.)
+    const char* m = std::getenv("BDDA_MUTATION");
+    const std::string arg =
+        m && std::strncmp(m, "MUT_FPGA_", 9) == 0 ? std::string("+") + m : std::string();
+    const char* argv[] = {"bdda", arg.c_str()};
+    context.commandArgs(arg.empty() ? 1 : 2, argv);
+  }
   VerilatedContext context;
   Vbdda_board_top top{&context};
   std::unique_ptr<VerilatedFstC> fst;

@@ -41,6 +41,8 @@ const char* to_string(Error e) {
       return "bad command";
     case Error::aborted:
       return "aborted";
+    case Error::stack_overflow:
+      return "DSP stack overflow";
   }
   return "unknown error";
 }

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <string>
 
 #include "bdda/error.h"
 
@@ -17,19 +18,36 @@ std::int64_t round_div(std::int64_t num, std::int64_t den) {
   return num < 0 ? -mag : mag;
 }
 
+namespace {
+// The mutation switches of the split rule (`bdda regress --mutations`, docs/regress.md "Mutation
+// score"): BDDA_MUTATION names at most one; unset (always, outside that test) none is on.
+bool mutation(const char* name) {
+  static const std::string active = [] {
+    const char* m = std::getenv("BDDA_MUTATION");
+    return std::string(m ? m : "");
+  }();
+  return active == name;
+}
+}  // namespace
+
 std::vector<Point> split_move(const Point& p, const Point& q) {
+  static const bool extra_block = mutation("MUT_HOST_SPLIT_EXTRA_BLOCK");
+  static const bool truncate = mutation("MUT_HOST_SPLIT_TRUNCATE");
   std::array<std::int64_t, 3> delta{};
   std::int64_t maxd = 0;
   for (int i = 0; i < 3; ++i) {
     delta[i] = static_cast<std::int64_t>(q[i]) - p[i];
     maxd = std::max<std::int64_t>(maxd, std::llabs(delta[i]));
   }
-  const std::int64_t k = std::max<std::int64_t>(1, (maxd + kMaxBlockDelta - 1) / kMaxBlockDelta);
+  std::int64_t k = std::max<std::int64_t>(1, (maxd + kMaxBlockDelta - 1) / kMaxBlockDelta);
+  if (extra_block && k > 1) ++k;
   std::vector<Point> out;
   out.reserve(static_cast<std::size_t>(k));
   for (std::int64_t j = 1; j < k; ++j) {
     Point m;
-    for (int i = 0; i < 3; ++i) m[i] = static_cast<std::int32_t>(p[i] + round_div(delta[i] * j, k));
+    for (int i = 0; i < 3; ++i)
+      m[i] = static_cast<std::int32_t>(p[i] +
+                                       (truncate ? delta[i] * j / k : round_div(delta[i] * j, k)));
     out.push_back(m);
   }
   out.push_back(q);

@@ -174,6 +174,15 @@ Expected expected(const Prepared& p, const std::string& path) {
     return e;
   }
   if (!board) return e;
+  if (!c.firmware_fault.empty() && path == "board" && p.golden.samples.size() > 3) {
+    // The ISS refuses the illegal word; the firmware's SOVFI handler reports a stack overflow
+    // (DP_E_STACK_OVERFLOW). Both stop the motion: the samples before are a prefix. The fault
+    // comes at the tick that finds 3 samples made (FAULT_AFTER_TICKS) during motion: a motion
+    // of at most 3 ticks ends before it.
+    e.cls = c.firmware_fault == "FAULT_ILLEGAL_OPCODE" ? "illegal_opcode" : "stack_overflow";
+    e.check = Check::kPrefix;
+    return e;
+  }
   if (c.hold_blocks_after >= 0) {
     // The ring runs dry at tick t_u: counted, reported (DP_ERROR = DP_E_UNDERRUN), not fatal;
     // the samples before t_u are the golden ones, what follows depends on when the blocks come.

@@ -298,11 +298,20 @@ Case generate_case(std::uint64_t seed, std::uint64_t k) {
     c.kind = "nurbs";
     draw_taps_and_feed(r, c);
     c.gcode = program(r, c, 0, 1, r.uniform(3, 40));
-  } else if (pick < 62) {
+  } else if (pick < 60) {
     c.kind = "mixed";
     draw_taps_and_feed(r, c);
     c.gcode = program(r, c, static_cast<int>(r.uniform(1, 3)), static_cast<int>(r.uniform(1, 2)),
                       r.uniform(5, 40));
+  } else if (pick < 62) {
+    // The DSP's firmware assembled with a fault switch (docs/faults.md): from the fourth tick
+    // on, the ISR runs into an illegal word, or overflows the PC or the loop stack.
+    c.kind = "dsp_fault";
+    static const char* const kFaults[] = {"FAULT_ILLEGAL_OPCODE", "FAULT_PC_STACK_OVERFLOW",
+                                          "FAULT_LOOP_STACK_OVERFLOW"};
+    c.firmware_fault = kFaults[r.uniform(0, 2)];
+    draw_taps_and_feed(r, c, 4);
+    c.gcode = program(r, c, static_cast<int>(r.uniform(1, 3)), 0, r.uniform(10, 30));
   } else if (pick < 69) {
     c.kind = "feed_budget";
     c.taps = 1 << r.uniform(3, 5);  // N = 8-32: the bound lies below DP_FEED_MAX

@@ -9,7 +9,7 @@ set(work ${CMAKE_CURRENT_BINARY_DIR})
 # the coverage floors of docs/regress.md.
 add_test(NAME regress.campaign
          COMMAND ${CMAKE_COMMAND} -DBDDA=$<TARGET_FILE:bdda> -DWORK=${work}/campaign -DCOUNT=1000
-                 -DSEED=2026 -DJOBS=2 -DFIRMWARE_FLOOR=93 -DPROTOCOL_FLOOR=83
+                 -DSEED=2026 -DJOBS=2 -DFIRMWARE_FLOOR=93 -DPROTOCOL_FLOOR=100
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/campaign.cmake)
 set_tests_properties(regress.campaign PROPERTIES LABELS regress TIMEOUT 1200 RUN_SERIAL TRUE)
 add_test(NAME regress.mismatch_is_saved_replayed_and_shrunk
@@ -29,6 +29,18 @@ foreach(mutation MUT_XYZ_X_GT MUT_ISR_NO_FRAC MUT_NO_FEED_BUDGET MUT_ABORT_IGNOR
                    -DMUTATION=${mutation} -DCOUNT=200 -P ${CMAKE_CURRENT_SOURCE_DIR}/mutant.cmake)
   set_tests_properties(regress.mutant.${mutation} PROPERTIES LABELS regress TIMEOUT 600)
 endforeach()
+# Two of the run-time switched ones: the host's split rule (caught by the golden path's contract
+# §2 check) and the FPGA's DPRAM engine (caught by the starve kind: the underrun not reported).
+foreach(mutation_and_path "MUT_HOST_SPLIT_TRUNCATE|golden" "MUT_FPGA_UNDERRUN_UNREPORTED|fpga")
+  string(REPLACE "|" ";" mutation_and_path "${mutation_and_path}")
+  list(GET mutation_and_path 0 mutation)
+  list(GET mutation_and_path 1 path)
+  add_test(NAME regress.mutant.${mutation}
+           COMMAND ${CMAKE_COMMAND} -DBDDA=$<TARGET_FILE:bdda> -DWORK=${work}/${mutation}
+                   -DMUTATION=${mutation} -DPATH=${path} -DCOUNT=300
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/mutant.cmake)
+  set_tests_properties(regress.mutant.${mutation} PROPERTIES LABELS regress TIMEOUT 600)
+endforeach()
 
 # Verilator line and toggle coverage of rtl/ (the coverage build bdda_rtl_cov).
 add_executable(regress_rtl_coverage ${CMAKE_CURRENT_SOURCE_DIR}/rtl_coverage.cpp)
@@ -46,4 +58,19 @@ foreach(mutation MUT_RTL_DDA_GT MUT_RTL_DDA_SIGN MUT_RTL_ISR_V_LOW_BIT)
            COMMAND ${CMAKE_COMMAND} -DRTL_TESTS=$<TARGET_FILE:rtl_tests> -DMUTATION=${mutation}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/rtl_mutant.cmake)
   set_tests_properties(regress.rtl_mutant.${mutation} PROPERTIES LABELS regress TIMEOUT 600)
+endforeach()
+
+# Board-level faults (docs/faults.md): the firmware with a FAULT_ switch on the DSP board is
+# refused with a named error, exit 1, and the three samples before the fault are golden.
+foreach(fault_and_error "FAULT_ILLEGAL_OPCODE|ISS stopped: SHARC core stopped at PC 0x[0-9A-F]+ \\(word 0xFFFFFFFFFFFF\\): illegal instruction"
+        "FAULT_PC_STACK_OVERFLOW|error DSP stack overflow \\(arg [0-9]+\\)"
+        "FAULT_LOOP_STACK_OVERFLOW|error DSP stack overflow \\(arg [0-9]+\\)")
+  string(REPLACE "|" ";" fault_and_error "${fault_and_error}")
+  list(GET fault_and_error 0 fault)
+  list(GET fault_and_error 1 error)
+  add_test(NAME regress.board_fault.${fault}
+           COMMAND ${CMAKE_COMMAND} -DBDDA=$<TARGET_FILE:bdda> -DWORK=${work}/${fault}
+                   -DFIRMWARE=${PROJECT_SOURCE_DIR}/firmware/bdda.asm -DFAULT=${fault}
+                   "-DEXPECT=${error}" -P ${CMAKE_CURRENT_SOURCE_DIR}/board_fault.cmake)
+  set_tests_properties(regress.board_fault.${fault} PROPERTIES LABELS regress TIMEOUT 300)
 endforeach()

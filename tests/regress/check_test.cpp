@@ -55,6 +55,81 @@ TEST(RegressExpect, OversizeRawBlockIsRefusedByTheBoardsAndDroppedByTheRtl) {
   EXPECT_EQ(rtl.reference.samples.back().r, (Point{30, 0, 0}));
 }
 
+TEST(RegressExpect, AHostThatStallsFeedingUnderrunsAfterTheEntriesItSent) {
+  // By hand: F = 10, N = 1; the first block moves 35 BLU in X (E1 = 35 entries), the host holds
+  // the second. Ticks 1-3 take 10 each (r_raw = 30); tick 4 finds 5 < F left: t_u = 35 / 10 + 1
+  // = 4, so ticks 1-3 are checked, each the golden (10 t, 0, 0).
+  Case c = line_case();
+  c.gcode = "G21 G90 G94\nG00 X0 Y0 Z0\nG01 X0.035\nG01 X0.035 Y0.020\nM30\n";
+  c.hold_blocks_after = 1;
+  const Prepared p = prepare(c);
+  for (const char* path : {"board", "fpga"}) {
+    const Expected e = expected(p, path);
+    EXPECT_EQ(e.cls, "underrun") << path;
+    EXPECT_EQ(e.check, Check::kHead) << path;
+    ASSERT_EQ(e.reference.samples.size(), 3u) << path;
+    EXPECT_EQ(e.reference.samples[2].r, (Point{30, 0, 0}));
+  }
+  for (const char* path : {"golden", "rtl"}) {
+    EXPECT_EQ(expected(p, path).cls, "ok") << path;
+    EXPECT_EQ(expected(p, path).check, Check::kEqual) << path;
+  }
+}
+
+TEST(RegressExpect, ACommandThatDoesNotFitIsABadCommandOnTheBoardsAndGolden) {
+  Case c = line_case();
+  // docs/dpram-protocol.md: before cycle start START (1) and ABORT (3) fit, during motion FEED
+  // (2) and ABORT.
+  for (int word : {1, 3}) {
+    c.start_command = word;
+    EXPECT_EQ(bad_command_at(c), 0) << word;
+  }
+  c.start_command = 2;
+  EXPECT_EQ(bad_command_at(c), 1);
+  Prepared p = prepare(c);
+  EXPECT_EQ(expected(p, "board").cls, "bad_command");
+  EXPECT_EQ(expected(p, "board").check, Check::kEqual);
+  EXPECT_TRUE(expected(p, "board").reference.samples.empty());  // refused before any tick
+  EXPECT_EQ(expected(p, "golden").cls, "bad_command");
+  EXPECT_EQ(expected(p, "rtl").cls, "ok");
+  c.start_command = 0;
+  for (int word : {2, 3}) {
+    c.extra_command = word;
+    EXPECT_EQ(bad_command_at(c), 0) << word;
+  }
+  c.extra_command = 1;  // START again, during motion
+  EXPECT_EQ(bad_command_at(c), 2);
+  p = prepare(c);
+  EXPECT_EQ(expected(p, "fpga").cls, "bad_command");
+  EXPECT_EQ(expected(p, "fpga").check, Check::kPrefix);
+  EXPECT_EQ(expected(p, "golden").check, Check::kNone);
+}
+
+TEST(RegressExpect, AFirmwareFaultIsTheDspBoardsAlone) {
+  Case c = line_case();
+  c.firmware_fault = "FAULT_ILLEGAL_OPCODE";
+  Prepared p = prepare(c);
+  EXPECT_EQ(expected(p, "board").cls, "illegal_opcode");
+  EXPECT_EQ(expected(p, "board").check, Check::kPrefix);
+  EXPECT_EQ(expected(p, "fpga").cls, "ok");
+  c.firmware_fault = "FAULT_LOOP_STACK_OVERFLOW";
+  p = prepare(c);
+  EXPECT_EQ(expected(p, "board").cls, "stack_overflow");
+  // 30 BLU at F = 10 are 3 ticks: the motion is done before the tick that would fault.
+  c.gcode = "G21 G90 G94\nG00 X0 Y0 Z0\nG01 X0.030\nM30\n";
+  p = prepare(c);
+  EXPECT_EQ(expected(p, "board").cls, "ok");
+}
+
+TEST(RegressCheck, HeadNeedsTheReferenceFirstAndAllowsMore) {
+  const Trace ref = trace_of({{1, {10, 0, 0}, 10}, {2, {20, 0, 0}, 10}});
+  EXPECT_EQ(head_divergence(
+                ref, trace_of({{1, {10, 0, 0}, 10}, {2, {20, 0, 0}, 10}, {3, {20, 0, 0}, 0}})),
+            "");
+  EXPECT_NE(head_divergence(ref, trace_of({{1, {10, 0, 0}, 10}})), "");  // too short
+  EXPECT_NE(head_divergence(ref, trace_of({{1, {10, 0, 0}, 10}, {2, {21, 0, 0}, 10}})), "");
+}
+
 TEST(RegressExpect, FeedAboveTheBudgetIsRefusedExceptByTheRtlCore) {
   Case c = line_case();
   c.taps = 16;

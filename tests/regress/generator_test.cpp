@@ -81,8 +81,9 @@ TEST(RegressGenerator, EveryKindAppearsAndStaysInItsRanges) {
       EXPECT_EQ(first_oversize_block(p.start, p.blocks), -1);
     }
   }
-  for (const char* kind : {"g01", "nurbs", "mixed", "feed_budget", "oversize_dsp", "bad_gcode",
-                           "abort", "stream", "overflow", "feed_override", "param", "long"})
+  for (const char* kind :
+       {"g01", "nurbs", "mixed", "feed_budget", "oversize_dsp", "bad_gcode", "abort", "stream",
+        "overflow", "feed_override", "param", "long", "bad_command", "starve", "dsp_fault"})
     EXPECT_TRUE(kinds.count(kind)) << kind;
 }
 
