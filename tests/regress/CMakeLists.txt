@@ -9,7 +9,7 @@ set(work ${CMAKE_CURRENT_BINARY_DIR})
 # the coverage floors of docs/regress.md.
 add_test(NAME regress.campaign
          COMMAND ${CMAKE_COMMAND} -DBDDA=$<TARGET_FILE:bdda> -DWORK=${work}/campaign -DCOUNT=1000
-                 -DSEED=2026 -DJOBS=2 -DFIRMWARE_FLOOR=93 -DPROTOCOL_FLOOR=100
+                 -DSEED=2026 -DJOBS=2 -DFIRMWARE_FLOOR=98 -DPROTOCOL_FLOOR=100
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/campaign.cmake)
 set_tests_properties(regress.campaign PROPERTIES LABELS regress TIMEOUT 1200 RUN_SERIAL TRUE)
 add_test(NAME regress.mismatch_is_saved_replayed_and_shrunk
