@@ -119,7 +119,8 @@
 #define DP_E_PARAM 6           /* F = 0, taps above DP_TAPS_LOG2_MAX */
 #define DP_E_COMMAND 7         /* unknown command, or one that does not fit the state */
 #define DP_E_ABORTED 8         /* DP_CMD_ABORT received */
-#define DP_E_STACK_OVERFLOW 9  /* the DSP's PC, status or loop stack overflowed (SOVFI); arg = STKY >> 16 */
+/* A stack of the DSP (PC, status, loop) overflowed (SOVFI); arg = STKY bits 16-31. */
+#define DP_E_STACK_OVERFLOW 9
 
 /* ---- Limits -------------------------------------------------------------------------------- */
 #define DP_BLOCK_DELTA_MAX 32767 /* contract sec. 2: per block and axis |delta| <= 32767 BLU */

@@ -25,6 +25,10 @@ function(bdda_firmware_test name)
 endfunction()
 
 bdda_firmware_test(firmware_fault_tests fault_test.cpp)
+# The stack-overflow tests assemble the firmware with a fault switch (docs/faults.md).
+target_link_libraries(firmware_fault_tests PRIVATE bdda_sharc)
+target_compile_definitions(firmware_fault_tests PRIVATE
+                           BDDA_FIRMWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}/firmware")
 bdda_firmware_test(firmware_command_tests command_test.cpp)
 bdda_firmware_test(firmware_random_tests random_program_test.cpp)
 bdda_firmware_test(firmware_clock_tests clock_test.cpp)

@@ -4,6 +4,7 @@
 // nothing hangs.
 #include <gtest/gtest.h>
 
+#include "bdda/sharc/assembler.h"
 #include "firmware_run.h"
 
 namespace bdda::sc {
@@ -113,6 +114,34 @@ TEST(FirmwareFaults, TooManyTapsIsAParameterError) {
   EXPECT_EQ(r.host.dsp_error, DP_E_PARAM);
   EXPECT_EQ(r.host.dsp_error_arg, 0);
   EXPECT_TRUE(r.samples.empty());
+}
+
+// docs/faults.md "stack overflow": the firmware assembled with a fault switch overflows a stack
+// in the timer ISR once 3 samples are made; SOVFI's handler stops the motion with
+// DP_E_STACK_OVERFLOW and STKY bits 16-31 as the argument (PCFL is bit 21, LSOV bit 25: sharc.md
+// §6.2), the 3 samples before are golden.
+void expect_stack_overflow(const char* fault, unsigned stky_bit) {
+  sharc::AssembleOptions options;
+  options.include_dirs = {BDDA_FIRMWARE_SOURCE_DIR};
+  options.defines = {{fault, "1"}};
+  const auto image = sharc::assemble_file(BDDA_FIRMWARE_SOURCE_DIR "/bdda.asm", options).image;
+  const MotionProgram p = zigzag(20);
+  const BoardRun r = fwtest::run_firmware(p, {}, sc_core::sc_time(10, sc_core::SC_SEC), &image);
+  EXPECT_EQ(r.host.stop, HostStop::dsp_error) << r.host.detail;
+  EXPECT_EQ(r.host.dsp_status, DP_ST_ERROR);
+  EXPECT_EQ(r.host.dsp_error, DP_E_STACK_OVERFLOW);
+  EXPECT_TRUE(r.host.dsp_error_arg & (1u << (stky_bit - 16))) << r.host.dsp_error_arg;
+  EXPECT_TRUE(r.dsp_error.empty()) << r.dsp_error;
+  ASSERT_EQ(r.samples.size(), 3u);
+  EXPECT_TRUE(is_prefix(r.samples, golden(p)));
+}
+
+TEST(FirmwareFaults, PcStackOverflowStopsTheMotionWithItsError) {
+  expect_stack_overflow("FAULT_PC_STACK_OVERFLOW", 21);
+}
+
+TEST(FirmwareFaults, LoopStackOverflowStopsTheMotionWithItsError) {
+  expect_stack_overflow("FAULT_LOOP_STACK_OVERFLOW", 25);
 }
 
 }  // namespace

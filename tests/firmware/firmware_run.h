@@ -49,10 +49,13 @@ class ExecutedAddresses : public sharc::iss::CommitHook {
 
 // The firmware run of one test: the board with `config`, the real firmware, the host's program;
 // the executed addresses go to the coverage folder under the test's name.
+// `firmware`: another image (the firmware with a fault switch, which keeps every other
+// instruction's address); by default the firmware built with the project.
 inline BoardRun run_firmware(const MotionProgram& program, const BoardConfig& config = {},
-                             sc_core::sc_time limit = sc_core::sc_time(20, sc_core::SC_SEC)) {
+                             sc_core::sc_time limit = sc_core::sc_time(20, sc_core::SC_SEC),
+                             const sharc::Image* firmware = nullptr) {
   static ExecutedAddresses executed;  // outlives the core (run_board's contract)
-  const auto image = load_firmware(BDDA_FIRMWARE_IMAGE);
+  const auto image = firmware ? *firmware : load_firmware(BDDA_FIRMWARE_IMAGE);
   BoardRun r = run_board(config, program, image, limit,
                          [](sharc::iss::Core&) -> sharc::iss::CommitHook* { return &executed; });
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
