@@ -26,6 +26,7 @@
 #include "dpram_protocol.h"
 #include "motion_options.h"
 #include "paper_paths.h"
+#include "timing_option.h"
 
 namespace {
 
@@ -42,8 +43,9 @@ struct BoardArgs {
   double clock_mhz = 40;
   std::string vcd;
   std::string firmware;
-  bool fpga = false;  // the FPGA variant (cmd_board_fpga.cpp) in the DSP's place
-  std::string fst;    // its FST waves
+  bool fpga = false;   // the FPGA variant (cmd_board_fpga.cpp) in the DSP's place
+  std::string fst;     // its FST waves
+  std::string timing;  // --timing FILE
 };
 
 BoardJob paper_job(const bdda::Program& program, std::int32_t feed, int taps) {
@@ -82,10 +84,12 @@ bdda::cli::Command reg("board", [](CLI::App& app) {
                 "the FPGA board: rtl/fpga/bdda_board_top.v (verilated) in the DSP's place, "
                 "--clock-mhz is its clock (default 50)");
   sub->add_option("--fst", args->fst, "with --fpga: FST waves (see waves/fpga_board.gtkw)");
+  bdda::cli::add_timing_option(sub, args->timing);
   sub->callback([args, sub] {
     if (args->fpga) {
-      if (!args->vcd.empty() || !args->firmware.empty())
-        throw bdda::ValidationError("--vcd and --firmware are for the DSP board, not --fpga");
+      if (!args->vcd.empty() || !args->firmware.empty() || !args->timing.empty())
+        throw bdda::ValidationError(
+            "--vcd, --firmware and --timing are for the DSP board, not --fpga");
       bdda::cli::check_outputs(args->motion, {}, {{"--fst", args->fst}});
       bdda::cli::run_fpga_board_command(
           args->motion, sub->count("--clock-mhz") ? args->clock_mhz : 50.0, args->fst);
@@ -101,6 +105,7 @@ bdda::cli::Command reg("board", [](CLI::App& app) {
     const auto golden = bdda::run_buffered_dda(job.program, job.feed, job.taps);
     auto board = make_job(job.program, job.feed, job.taps, job.dt_ms, args->clock_mhz,
                           golden.samples.size());
+    board.config.timing = bdda::cli::timing_profile(args->timing).profile;
     const auto image = firmware_image(args->firmware);
     std::optional<bdda::io::OutputFile> vcd;
     if (!args->vcd.empty()) {
@@ -118,6 +123,8 @@ bdda::cli::Command reg("board", [](CLI::App& app) {
                                             r.samples.size(), args->clock_mhz, "board"});
       json["cycles"] = r.cycles;
       json["instructions"] = r.instructions;
+      json["cycles_by_cause"] = bdda::cli::causes_json(r.cycles_by_cause);
+      json["timing_profile"] = args->timing.empty() ? "default" : args->timing;
       json["host_seconds"] = r.host_seconds;
       json["simulated_seconds"] = r.simulated_seconds;
       json["iss_error"] =

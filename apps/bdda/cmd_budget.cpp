@@ -19,9 +19,11 @@
 #include "bdda/io/output_file.h"
 #include "bdda/report/gnuplot.h"
 #include "board_job.h"
+#include "budget_sensitivity.h"
 #include "command.h"
 #include "dpram_protocol.h"
 #include "motion_options.h"
+#include "timing_option.h"
 
 namespace {
 
@@ -33,6 +35,9 @@ struct BudgetArgs {
   std::string out = "build/budget";
   bool measure = true;
   std::int64_t timeline_tick = 0;  // 0: the middle of the motion
+  std::string timing;              // --timing FILE
+  bdda::sharc::iss::TimingProfileFile profile;
+  bool sensitivity = false;
 };
 
 // The profiled run (in a child): everything the report needs, as JSON.
@@ -85,6 +90,13 @@ json profile(const bdda::cli::BoardJob& job, const bdda::sharc::Image& image,
   j["entries"] = facts.entries;
   j["underruns"] = r.host.underruns;
   j["total_cycles"] = profiler->total_cycles();
+  j["cycles_by_cause"] = bdda::cli::causes_json(r.cycles_by_cause);
+  for (auto c : {bdda::budget::Context::kMain, bdda::budget::Context::kTimerIsr,
+                 bdda::budget::Context::kMailboxIsr, bdda::budget::Context::kIdle})
+    j["context_cycles_by_cause"][bdda::budget::context_name(c)] =
+        bdda::cli::causes_json(profiler->causes(c));
+  j["guessed_share"] = {{"isr", bdda::cli::guessed_share(j["context_cycles_by_cause"]["ISR"])},
+                        {"main", bdda::cli::guessed_share(j["context_cycles_by_cause"]["MAIN"])}};
   json occ = json::array();  // [tick number, w - r, ISR cycles]
   std::uint64_t tick_number = 0;
   for (const auto& t : profiler->ticks())
@@ -133,9 +145,11 @@ std::int32_t fluid_prediction(const bdda::Program& program, const json& j, int t
 }
 
 bool runs_clean(const bdda::Program& program, std::int32_t feed, int taps, double dt_ms,
-                double clock_mhz, const bdda::sharc::Image& image) {
+                double clock_mhz, const bdda::sharc::Image& image,
+                const bdda::sharc::iss::TimingProfile& timing) {
   const auto ticks = bdda::run_buffered_dda(program, feed, taps).samples.size();
-  const auto job = bdda::cli::make_job(program, feed, taps, dt_ms, clock_mhz, ticks);
+  auto job = bdda::cli::make_job(program, feed, taps, dt_ms, clock_mhz, ticks);
+  job.config.timing = timing;
   const std::string verdict = bdda::cli::in_child([&] {
     const auto r = bdda::sc::run_board(job.config, job.program, image, job.limit);
     return std::string(!bdda::cli::dsp_failed(r) && r.host.underruns == 0 ? "clean" : "dirty");
@@ -146,9 +160,9 @@ bool runs_clean(const bdda::Program& program, std::int32_t feed, int taps, doubl
 // Raise the feed until the first underrun: bracket the prediction, then bisect.
 std::int32_t measure_max_feed(const bdda::Program& program, std::int32_t predicted, int taps,
                               double dt_ms, double clock_mhz, const bdda::sharc::Image& image,
-                              json& probes) {
+                              const bdda::sharc::iss::TimingProfile& timing, json& probes) {
   auto clean = [&](std::int32_t f) {
-    const bool ok = runs_clean(program, f, taps, dt_ms, clock_mhz, image);
+    const bool ok = runs_clean(program, f, taps, dt_ms, clock_mhz, image, timing);
     probes.push_back({{"feed", f}, {"clean", ok}});
     return ok;
   };
@@ -229,6 +243,10 @@ bdda::cli::Command reg("budget", [](CLI::App& app) {
   sub->add_option("--timeline-tick", a->timeline_tick,
                   "tick drawn in the timeline (0: mid-motion)");
   sub->add_flag("!--no-measure", a->measure, "skip the measured maximum feed");
+  bdda::cli::add_timing_option(sub, a->timing);
+  sub->add_flag("--sensitivity", a->sensitivity,
+                "rerun the budget with each guessed timing rule at the ends of its range: table, "
+                "tornado plot (tornado.png) and the share of cycles on guessed rules");
   sub->callback([a] {
     if (a->timeline_tick < 0)
       throw bdda::ValidationError(
@@ -237,6 +255,7 @@ bdda::cli::Command reg("budget", [](CLI::App& app) {
     bdda::cli::check_outputs(a->motion, {},
                              {{"--out budget.md", a->out + "/budget.md"},
                               {"--out budget.json", a->out + "/budget.json"}});
+    a->profile = bdda::cli::timing_profile(a->timing);
     const auto job = bdda::cli::load_job(a->motion);
     if (bdda::plan_blocks(job.program).total == 0)
       throw bdda::ValidationError("program '" + job.program.name +
@@ -245,12 +264,12 @@ bdda::cli::Command reg("budget", [](CLI::App& app) {
     // Profile at the program's feed; when the cycle budget binds far from that feed, profile
     // again at the predicted feed, since MAIN's bookkeeping per chunk depends on the regime
     // (a ring that refills each tick against MAIN running flat out).
-    auto profile_at = [&](std::int32_t feed) {
+    auto profile_at = [&](std::int32_t feed, const bdda::sharc::iss::TimingProfile& timing) {
       const auto ticks = bdda::run_buffered_dda(job.program, feed, job.taps).samples.size();
       const std::uint64_t tick =
           a->timeline_tick ? static_cast<std::uint64_t>(a->timeline_tick) : 2 + ticks / 2 + 100;
-      const auto board =
-          bdda::cli::make_job(job.program, feed, job.taps, job.dt_ms, a->clock_mhz, ticks);
+      auto board = bdda::cli::make_job(job.program, feed, job.taps, job.dt_ms, a->clock_mhz, ticks);
+      board.config.timing = timing;
       json p = json::parse(bdda::cli::in_child([&] {
         return profile(board, image, job.program, job.dt_ms, a->clock_mhz, job.taps, tick).dump();
       }));
@@ -258,17 +277,18 @@ bdda::cli::Command reg("budget", [](CLI::App& app) {
       p["predicted"]["f"] = fluid_prediction(job.program, p, job.taps);
       return p;
     };
-    json j = profile_at(job.feed);
+    json j = profile_at(job.feed, a->profile.profile);
     for (int refine = 0; refine < 2; ++refine) {
       const std::int32_t f = j["predicted"]["f"], profiled = j["feed"],
                          ring = j["predicted"]["f_ring"];
       if (f >= ring || std::abs(f - profiled) <= profiled / 20) break;
-      j = profile_at(f);
+      j = profile_at(f, a->profile.profile);
     }
     j["program_feed"] = job.feed;
     j["taps"] = job.taps;
     j["dt_ms"] = job.dt_ms;
     j["clock_mhz"] = a->clock_mhz;
+    j["timing_profile"] = a->timing.empty() ? "default" : a->timing;
     const std::int32_t predicted = j["predicted"]["f"];
     j["predicted"]["model"] = "fluid";
     if (a->measure) {
@@ -276,12 +296,21 @@ bdda::cli::Command reg("budget", [](CLI::App& app) {
       // underruns it causes instead of a refusal.
       const auto probe_image = bdda::cli::firmware_image("", {{"BDDA_NO_RING_CHECK", "1"}});
       json probes = json::array();
-      const std::int32_t measured = measure_max_feed(job.program, predicted, job.taps, job.dt_ms,
-                                                     a->clock_mhz, probe_image, probes);
+      const std::int32_t measured =
+          measure_max_feed(job.program, predicted, job.taps, job.dt_ms, a->clock_mhz, probe_image,
+                           a->profile.profile, probes);
       j["measured"] = {{"f", measured},
                        {"m_min", bdda::budget::feed_m_min(measured, job.dt_ms)},
                        {"difference_pct", 100.0 * (predicted - measured) / std::max(1, measured)},
                        {"probes", probes}};
+    }
+    if (a->sensitivity) {
+      // At the feed the default profile was profiled at (a changed rule moves the prediction,
+      // not the regime the unit costs were measured in).
+      const std::int32_t feed = j["feed"];
+      j["sensitivity"] = bdda::cli::budget_sensitivity(
+          a->profile, j,
+          [&](const bdda::sharc::iss::TimingProfile& t) { return profile_at(feed, t); });
     }
     std::filesystem::create_directories(a->out);
     std::ostringstream md;
@@ -319,8 +348,14 @@ bdda::cli::Command reg("budget", [](CLI::App& app) {
           "from the prediction) |\n",
           j["measured"]["f"].get<int>(), j["measured"]["m_min"].get<double>(),
           -j["measured"]["difference_pct"].get<double>());
+    md << fmt::format(
+        "| cycles charged by guessed timing rules (docs/sharc-timing.md §1): ISR / MAIN | "
+        "{:.2f} % / {:.2f} % |\n",
+        100 * j["guessed_share"]["isr"].get<double>(),
+        100 * j["guessed_share"]["main"].get<double>());
     md << "\n";
     write_plots(a->out, j, job.dt_ms, md);
+    if (j.contains("sensitivity")) bdda::cli::write_sensitivity(a->out, j["sensitivity"], md);
     bdda::io::write_file(a->out + "/budget.md", md.str());
     bdda::io::write_file(a->out + "/budget.json", j.dump(2) + "\n");
     if (!a->motion.summary.empty()) bdda::io::write_file(a->motion.summary, j.dump(2) + "\n");

@@ -1,4 +1,5 @@
 // bdda sharc-run PROG.asm|IMAGE [--max-cycles N] [--trace] [--irq CYCLE:PIN ...]
+//                [--timing FILE] [--causes]
 //
 // Runs ADSP-21062 code on the standalone instruction-set simulator: assembles PROG.asm first
 // (any other file is read as an image, docs/sharc-image-format.md), starts at the image's entry
@@ -21,6 +22,7 @@
 #include "bdda/sharc/disassembler.h"
 #include "bdda/sharc/image.h"
 #include "command.h"
+#include "timing_option.h"
 
 namespace {
 
@@ -33,6 +35,8 @@ struct RunArgs {
   std::string max_cycles_text;
   uint64_t max_cycles = 10000000;
   bool trace = false;
+  bool causes = false;
+  std::string timing;
   std::vector<std::string> irqs;
 };
 
@@ -164,6 +168,7 @@ void run(const RunArgs& a) {
 
   iss::ExternalRam external;
   iss::Core core(external);
+  core.set_timing(bdda::cli::timing_profile(a.timing).profile);
   core.load(image);
   core.state().pc = image.entry ? image.entry : 0x20004;
   TracePrinter printer;
@@ -191,6 +196,7 @@ void run(const RunArgs& a) {
     throw;
   }
   dump(core, why);
+  if (a.causes) std::printf("%s", bdda::cli::causes_text(core.cycles_by_cause()).c_str());
   if (std::string(why) == "cycle limit") {
     std::fprintf(stderr, "sharc-run: the cycle limit %llu was reached before IDLE (exit %d)\n",
                  static_cast<unsigned long long>(a.max_cycles), kCycleLimitExit);
@@ -209,6 +215,9 @@ bdda::cli::Command reg("sharc-run", [](CLI::App& app) {
   sub->add_flag("--trace", a->trace, "print every executed instruction: cycle, PC, text, writes");
   sub->add_option("--irq", a->irqs, "assert IRQ pin PIN (0-2) at cycle CYCLE, as CYCLE:PIN")
       ->take_all();
+  bdda::cli::add_timing_option(sub, a->timing);
+  sub->add_flag("--causes", a->causes,
+                "print the cycles by cause (docs/sharc-timing.md §1b): each timing rule's share");
   sub->footer(
       "Exit status: 0 = stopped in IDLE with nothing pending, 3 = cycle limit reached, "
       "1 = error.");

@@ -127,7 +127,9 @@ uint32_t Adsp21062::access(iss::ExternalAccess& a) {
         iss::timing::external_bank(a.address, core_.state().iop.reg[iss::IopRegisters::SYSCON]);
     uint32_t mode = 0, states = 0;
     iss::timing::wait_fields(core_.state().iop.reg[iss::IopRegisters::WAIT], region, mode, states);
-    if (iss::timing::external_cycles(mode, states, cycles) < cycles) ++busy_unheld_;
+    if (iss::timing::external_cycles(mode, states, cycles, core_.timing().external_base_cycles) <
+        cycles)
+      ++busy_unheld_;
   }
   return cycles;
 }

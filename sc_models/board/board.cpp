@@ -47,6 +47,7 @@ Board::Board(sc_core::sc_module_name name, const BoardConfig& config, const Moti
       bus("bus"),
       dsp("dsp", config.dsp_clock, config.quantum_cycles),
       host("host", config.host, program) {
+  dsp.core().set_timing(config.timing);
   host.socket.bind(dpram.left);
   host.int_l(dpram.int_l);
   dsp.ext.bind(bus.dsp);

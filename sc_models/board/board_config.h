@@ -8,6 +8,7 @@
 
 #include <systemc>
 
+#include "adsp21062/core/timing.h"
 #include "dpram_protocol.h"
 #include "host/host.h"
 
@@ -33,6 +34,8 @@ struct BoardConfig {
   std::string firmware_image;  // assembled SHARC program
   HostConfig host;
   std::string vcd_file;  // empty: no trace
+  // The DSP's timing rules (docs/sharc-timing.md §1; `--timing FILE`); default: as modelled.
+  sharc::iss::TimingProfile timing;
 };
 
 // The pulse the timer drives: config.timer_pulse, or kTimerPulseClocks DSP clock periods. Throws

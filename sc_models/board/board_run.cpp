@@ -43,6 +43,8 @@ BoardRun run_board(const BoardConfig& config, const MotionProgram& program,
   r.samples = board.host.trace();
   r.dsp_error = board.dsp.error();
   r.cycles = board.dsp.cycles();
+  r.core_cycles = board.dsp.core().cycle();
+  r.cycles_by_cause = board.dsp.core().cycles_by_cause();
   r.instructions = board.dsp.instructions();
   r.dsp_accesses = board.dsp.external_accesses();
   r.dsp_busy_stalls = board.dsp.busy_stalls();

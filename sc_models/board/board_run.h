@@ -16,13 +16,15 @@
 namespace bdda::sc {
 
 struct BoardRun {
-  HostReport host;                     // how the host stopped, the DSP's final status words
-  std::vector<HostSample> samples;     // the host's trace
-  std::string dsp_error;               // the ISS stopped on this (empty: it did not)
-  uint64_t cycles = 0;                 // DSP cycles simulated (incl. IDLE)
-  uint64_t instructions = 0;           // DSP instructions executed
-  uint64_t dsp_accesses = 0;           // external accesses of the DSP
-  uint64_t dsp_busy_stalls = 0;        // of them held by BUSY
+  HostReport host;                  // how the host stopped, the DSP's final status words
+  std::vector<HostSample> samples;  // the host's trace
+  std::string dsp_error;            // the ISS stopped on this (empty: it did not)
+  uint64_t cycles = 0;              // DSP cycles simulated (incl. IDLE)
+  uint64_t instructions = 0;        // DSP instructions executed
+  uint64_t core_cycles = 0;         // the ISS's cycle count, which cycles_by_cause sums to
+  sharc::iss::CauseCycles cycles_by_cause{};  // docs/sharc-timing.md §1b
+  uint64_t dsp_accesses = 0;                  // external accesses of the DSP
+  uint64_t dsp_busy_stalls = 0;               // of them held by BUSY
   uint64_t dsp_busy_unheld = 0;        // of those, ended early by a wait mode that ignores ACK
   uint64_t ordering_violations = 0;    // IDT7024: accesses presented out of time order (0)
   uint64_t timer_ticks = 0;            // expiries of the board timer

@@ -134,6 +134,17 @@ void Profiler::commit(const sharc::iss::Commit& c) {
   }
   started_ = true;
   busy_[static_cast<int>(ctx)] += c.cycles;
+  {
+    using sharc::iss::Cause;
+    const auto now = core_.cycles_by_cause();
+    for (int k = 0; k < sharc::iss::kCauseCount; ++k) {
+      const Cause cause = static_cast<Cause>(k);
+      const bool idle =
+          cause == Cause::Idle || cause == Cause::PinSync || cause == Cause::VirptLatency;
+      causes_[static_cast<int>(idle ? Context::kIdle : ctx)][k] += now[k] - seen_[k];
+    }
+    seen_ = now;
+  }
   add_segment(ctx, c.cycle, c.cycle + c.cycles);
   last_end_ = c.cycle + c.cycles;
 

@@ -2,6 +2,7 @@ file(GLOB iss_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(iss_tests ${iss_tests})
 target_include_directories(iss_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(iss_tests PRIVATE bdda_sharc_iss bdda_warnings GTest::gtest_main)
+target_compile_definitions(iss_tests PRIVATE BDDA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(iss_tests PROPERTIES LABELS iss)
 
 # The standalone runner end to end: assemble, run to IDLE, print cycles and registers.
@@ -11,6 +12,23 @@ bdda_check(NAME iss_cli.sharc_run_idle LABELS iss
 bdda_check(NAME iss_cli.sharc_run_trace LABELS iss
            COMMAND bdda sharc-run ${CMAKE_CURRENT_SOURCE_DIR}/data/run_smoke.asm --trace --max-cycles 100
            OUTPUT "         6  020082  LCNTR = 5, DO \\(PC, 3\\) UNTIL LCE;")
+# Cycles by cause and timing profiles (docs/sharc-timing.md §1b): run_smoke.asm by hand has
+# 21 instructions and one taken JUMP (rule 2: +2); with BRANCH_ABORT_CYCLES = 3, +3.
+bdda_check(NAME iss_cli.sharc_run_causes LABELS iss
+           COMMAND bdda sharc-run ${CMAKE_CURRENT_SOURCE_DIR}/data/run_smoke.asm --causes
+           OUTPUT "cycles: 23\n" "base +21 .*rule 1\n  branch_abort +2 .*rule 2\n")
+bdda_check(NAME iss_cli.sharc_run_timing LABELS iss
+           COMMAND bdda sharc-run ${CMAKE_CURRENT_SOURCE_DIR}/data/run_smoke.asm --causes
+                   --timing ${CMAKE_CURRENT_SOURCE_DIR}/data/timing_branch3.json
+           OUTPUT "cycles: 24\n" "branch_abort +3 ")
+bdda_check(NAME iss_cli.sharc_run_timing_out_of_range LABELS iss EXIT 1
+           COMMAND bdda sharc-run ${CMAKE_CURRENT_SOURCE_DIR}/data/run_smoke.asm
+                   --timing ${CMAKE_CURRENT_SOURCE_DIR}/data/timing_out_of_range.json
+           OUTPUT "timing_out_of_range.json:2: error: parameter DAG_LOAD_USE_STALL = 7 is outside its range \\[0, 2\\]")
+bdda_check(NAME iss_cli.sharc_run_timing_unknown LABELS iss EXIT 1
+           COMMAND bdda sharc-run ${CMAKE_CURRENT_SOURCE_DIR}/data/run_smoke.asm
+                   --timing ${CMAKE_CURRENT_SOURCE_DIR}/data/timing_unknown.json
+           OUTPUT "timing_unknown.json:2: error: unknown timing parameter 'DAG_STALL'")
 bdda_check(NAME iss_cli.sharc_run_bad_irq LABELS iss EXIT 1
            COMMAND bdda sharc-run ${CMAKE_CURRENT_SOURCE_DIR}/data/run_smoke.asm --irq 10:7
            OUTPUT "irq")

@@ -78,6 +78,9 @@ class Profiler : public sharc::iss::CommitHook {
   std::uint64_t main_other_cycles() const { return main_other_; }
   std::uint64_t chunks() const { return chunks_; }
   const std::vector<Segment>& timeline() const { return timeline_; }
+  // The cycles of each context by cause (docs/sharc-timing.md §1b); the IDLE causes (idle,
+  // pin_sync, virpt_latency) go to kIdle.
+  const sharc::iss::CauseCycles& causes(Context c) const { return causes_[static_cast<int>(c)]; }
   std::uint64_t timeline_tick_cycle() const { return timeline_start_; }
 
  private:
@@ -100,6 +103,8 @@ class Profiler : public sharc::iss::CommitHook {
   std::uint64_t timeline_start_ = 0;
   bool in_timeline_ = false;
   std::vector<Segment> timeline_;
+  sharc::iss::CauseCycles causes_[4] = {};
+  sharc::iss::CauseCycles seen_{};  // core_.cycles_by_cause() at the previous record
 };
 
 }  // namespace bdda::budget

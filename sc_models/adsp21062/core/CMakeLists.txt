@@ -4,5 +4,5 @@
 file(GLOB iss_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(bdda_sharc_iss STATIC ${iss_sources})
 target_include_directories(bdda_sharc_iss PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
-target_link_libraries(bdda_sharc_iss PUBLIC bdda_sharc PRIVATE bdda_warnings)
+target_link_libraries(bdda_sharc_iss PUBLIC bdda_sharc PRIVATE bdda_warnings nlohmann_json::nlohmann_json)
 bdda_cli_link(bdda_sharc_iss)

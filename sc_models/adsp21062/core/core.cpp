@@ -4,6 +4,7 @@
 // write_mode2/write_tcount/process_events).
 #include "adsp21062/core/core.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "adsp21062/core/compute.h"
@@ -344,7 +345,7 @@ void Core::write_sysreg_by_sreg(unsigned sreg, uint32_t v) {
 void Core::write_mode1(uint32_t v) {
   s_.mode1 = v;
   pending_banks_ = v;
-  bank_delay_ = int(timing::SYSREG_EFFECT_LATENCY) + 1;  // counted down after this instruction
+  bank_delay_ = int(t_.sysreg_effect_latency) + 1;  // counted down after this instruction
   hold_interrupts();
 }
 
@@ -391,7 +392,7 @@ uint32_t Core::tcount() {
 void Core::write_tcount(uint32_t v) {
   s_.timer.tcount = v;
   if (timer_on_) {
-    timer_zero_ = cycle_ + timing::TIMER_START_LATENCY + v - 1;
+    timer_zero_ = cycle_ + t_.timer_start_latency + v - 1;
     timer_prev_zero_ = UINT64_MAX;
     recompute_next_event();
   }
@@ -406,7 +407,7 @@ void Core::write_mode2(uint32_t v) {
   s_.mode2 = v;
   if (!was_on && on) {
     timer_on_ = true;
-    timer_zero_ = cycle_ + timing::TIMER_START_LATENCY + s_.timer.tcount - 1;
+    timer_zero_ = cycle_ + t_.timer_start_latency + s_.timer.tcount - 1;
     timer_prev_zero_ = UINT64_MAX;
   }
   hold_interrupts();
@@ -425,7 +426,8 @@ void Core::latch(int bit) {
 
 void Core::raise_irq(int pin) {
   if (pin < 0 || pin > 2) return;
-  pin_latch_at_[pin] = cycle_ + timing::IRQ_PIN_SYNC_CYCLES;
+  pin_latch_at_[pin] = cycle_ + t_.irq_pin_sync_cycles;
+  pin_raised_at_[pin] = cycle_;
   recompute_next_event();
 }
 
@@ -433,7 +435,8 @@ void Core::write_virpt_external(uint32_t value) {
   // Ignored while a vector interrupt is in service; a pending one takes the new vector.
   if (s_.imaskp & (1u << irq::VIRPTI)) return;
   s_.iop.reg[IopRegisters::VIRPT] = value;
-  pin_latch_at_[3] = cycle_ + timing::VIRPT_LATENCY - timing::INTERRUPT_ENTRY_CYCLES;
+  pin_latch_at_[3] = cycle_ + t_.virpt_latency - t_.interrupt_entry_cycles;
+  pin_raised_at_[3] = cycle_;
   recompute_next_event();
 }
 
@@ -467,7 +470,9 @@ void Core::process_events() {
   if (timer_on_ && cycle_ > timer_zero_) {
     latch(irq::TMZHI);
     latch(irq::TMZLI);
-    const uint64_t period = uint64_t(s_.timer.tperiod) + timing::TIMER_RELOAD_CYCLES;
+    // At least one cycle (TPERIOD = 0 with no reload cycle would never move on).
+    const uint64_t period =
+        std::max<uint64_t>(1, uint64_t(s_.timer.tperiod) + t_.timer_reload_cycles);
     const uint64_t late = cycle_ - 1 - timer_zero_;
     const uint64_t k = late < period ? 0 : late / period;  // whole periods skipped (IDLE)
     timer_prev_zero_ = timer_zero_ + k * period;
@@ -485,9 +490,29 @@ void Core::process_events() {
   recompute_next_event();
 }
 
+void Core::skip_idle_to(uint64_t to) {
+  if (to <= cycle_) return;
+  // The pending pin latch whose way (edge/write to latch) overlaps [cycle_, to) the most.
+  uint64_t on_way = 0;
+  int pin = -1;
+  for (int p = 0; p < 4; ++p) {
+    if (!pin_latch_at_[p]) continue;
+    const uint64_t lo = std::max(cycle_, pin_raised_at_[p]), hi = std::min(to, pin_latch_at_[p]);
+    if (hi > lo && hi - lo > on_way) {
+      on_way = hi - lo;
+      pin = p;
+    }
+  }
+  if (pin >= 0) by_cause_[int(pin == 3 ? Cause::VirptLatency : Cause::PinSync)] += on_way;
+  by_cause_[int(Cause::Idle)] += to - cycle_ - on_way;
+  cycle_ = to;
+}
+
 int Core::acceptable_interrupt() const {
   const uint32_t pending = s_.irptl & s_.imask;
-  if (!pending || !(s_.mode1 & mode1::IRPTEN) || delay_count_) return -1;
+  // Rule 12: nothing between a delayed branch and the end of its slots.
+  if (!pending || !(s_.mode1 & mode1::IRPTEN) || (delay_count_ && t_.delay_slot_interrupt_hold))
+    return -1;
   const int bit = __builtin_ctz(pending);
   if (s_.imaskp) {
     if (!(s_.mode1 & mode1::NESTM)) return -1;
@@ -518,7 +543,12 @@ void Core::enter_interrupt(int bit) {
   idle_ = false;
   if (s_.irptl & s_.imask) attention();  // another interrupt may be pending behind this one
   // Entry aborts the two instructions in fetch/decode (timing.h INTERRUPT_ENTRY_CYCLES).
-  cycle_ += timing::INTERRUPT_ENTRY_CYCLES + (woke ? timing::IDLE_WAKEUP_EXTRA : 0);
+  cycle_ += t_.interrupt_entry_cycles;
+  by_cause_[int(Cause::InterruptEntry)] += t_.interrupt_entry_cycles;
+  if (woke) {
+    cycle_ += t_.idle_wakeup_extra;
+    by_cause_[int(Cause::IdleWakeup)] += t_.idle_wakeup_extra;
+  }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -618,7 +648,7 @@ void Core::start_loop(uint32_t end, unsigned term, uint32_t count, bool counter)
   s_.loop_stack[s_.loop_sp++] = e;
   update_stack_flags();
   refresh_loop_cache();
-  extra_ += timing::DO_SETUP_EXTRA;
+  charge(Cause::DoSetup, t_.do_setup_extra);
 }
 
 // A loop layout the manual forbids stops the core at the DO (sharc.md §6.4; the rules and their
@@ -718,7 +748,7 @@ void Core::do_return(bool rti, bool delayed, bool lr) {
   if (rti && s_.imaskp) end_interrupt();
   if (delayed) {
     delay_target_ = target;
-    delay_count_ = int(timing::DELAY_SLOTS) + 1;
+    delay_count_ = int(t_.delay_slots) + 1;
   } else {
     next_pc_ = target;
     charge_branch_abort();
@@ -748,7 +778,8 @@ void Core::charge_external(uint32_t address, Bus bus, ExternalAccess& a) {
   uint32_t mode, states;
   timing::wait_fields(s_.iop.reg[IopRegisters::WAIT], region, mode, states);
   const uint32_t device = port_.access(a);
-  extra_ += timing::external_cycles(mode, states, device) - 1;
+  charge(Cause::ExternalWait,
+         timing::external_cycles(mode, states, device, t_.external_base_cycles) - 1);
   if (stop_after_external_) {  // let run() return after this instruction
     external_stop_ = true;
     attention();

@@ -32,6 +32,9 @@
 //   core.tcount(); read_ureg32(code); write_ureg32(code, v);  // registers by ureg code
 //   core.set_stop_after_external(true);  // run() returns after each instruction that used the
 //                                    // external port (in addition to the synchronous callback)
+//   core.set_timing(profile);        // the timing rules (timing.h; default: the modelled values)
+//   core.cycles_by_cause();          // the cycles so far by cause (timing_profile.h); they sum
+//                                    // to core.cycle()
 //   core.set_commit_hook(&hook);     // commit log: one Commit per executed instruction and per
 //                                    // interrupt entry (cycle, cycles, PC, word, registers and
 //                                    // memory words written); nullptr (default) = off, and then
@@ -65,6 +68,7 @@
 #include "adsp21062/core/compiled_compute.h"
 #include "adsp21062/core/memory.h"
 #include "adsp21062/core/state.h"
+#include "adsp21062/core/timing_profile.h"
 #include "bdda/sharc/image.h"
 #include "bdda/sharc/isa.h"
 
@@ -134,6 +138,14 @@ class Core {
   bool idle() const { return idle_; }
   bool halted() const { return halted_; }
   uint64_t instructions() const { return instret_; }
+  // The timing rules in use (set before the first run; the defaults are the modelled values).
+  void set_timing(const TimingProfile& t) { t_ = t; }
+  const TimingProfile& timing() const { return t_; }
+  CauseCycles cycles_by_cause() const {
+    CauseCycles c = by_cause_;
+    c[int(Cause::Base)] = instret_ * t_.base_cycles;
+    return c;
+  }
   State& state() { return s_; }
   const State& state() const { return s_; }
   void set_commit_hook(CommitHook* hook) { hook_ = hook; }
@@ -261,6 +273,14 @@ class Core {
   void charge_branch_abort();
   void charge_dag_stall();
   void charge_memory_conflicts(uint32_t pc);
+  void charge(Cause c, uint32_t n) {
+    extra_ += n;
+    by_cause_[int(c)] += n;
+  }
+  void charge_untaken() { charge(Cause::UntakenBranch, t_.untaken_branch_extra); }
+  // IDLE: time passes to cycle `to`; the cycles an IRQ pin edge or a VIRPT write spends on its
+  // way to IRPTL count as its latency, the rest as idle.
+  void skip_idle_to(uint64_t to);
   // Trace support: a compute that ran, and registers an instruction loads (reported in the
   // commit log even when the value does not change).
   void run_compute(const CompiledCompute& cc) {
@@ -285,6 +305,8 @@ class Core {
   void emit_commit(const State& before, uint32_t pc, uint64_t word, uint64_t start, int irq);
 
   ExternalPort& port_;
+  TimingProfile t_;
+  CauseCycles by_cause_{};  // all causes but Base (counted by instret_)
   State s_;
   InternalMemory mem_;
   std::vector<Slot> slots_;
@@ -326,7 +348,8 @@ class Core {
   uint64_t timer_prev_zero_ = UINT64_MAX;
 
   // Pins.
-  std::array<uint64_t, 4> pin_latch_at_{};  // IRQ0-2 / VIRPT latch cycle (0 = none)
+  std::array<uint64_t, 4> pin_latch_at_{};   // IRQ0-2 / VIRPT latch cycle (0 = none)
+  std::array<uint64_t, 4> pin_raised_at_{};  // cycle of the edge / write that set it
   std::array<bool, 3> pin_level_{};
   uint64_t next_event_ = UINT64_MAX;       // 0 while attention_ is set
   uint64_t real_next_event_ = UINT64_MAX;  // next timer expiry or pin latch

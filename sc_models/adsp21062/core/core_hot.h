@@ -52,7 +52,7 @@ inline uint64_t Core::mem_read(uint32_t address, bool pm, bool wide48, uint8_t c
     return uint64_t(v) << 8;
   }
   if (address < addr::IOP_END) {
-    extra_ += timing::IOP_ACCESS_EXTRA;
+    charge(Cause::IopAccess, t_.iop_access_extra);
     return uint64_t(s_.iop.reg[address]) << 8;
   }
   if (address >= 0x80000) {
@@ -89,7 +89,7 @@ inline void Core::mem_write(uint32_t address, bool pm, uint64_t v, uint8_t code)
     return;
   }
   if (address < addr::IOP_END) {
-    extra_ += timing::IOP_ACCESS_EXTRA;
+    charge(Cause::IopAccess, t_.iop_access_extra);
     const uint32_t value = uint32_t(v >> 8);
     if (address == IopRegisters::SYSTAT) return;  // read-only
     s_.iop.reg[address] = value;
@@ -183,7 +183,8 @@ inline void Core::loop_test(int k, bool cond, bool pushed) {
     return;
   }
   // Short counter loops: the sequencer fills up to three fetch slots (timing.h).
-  if (e.type != 0) extra_ += timing::short_loop_extra(e.length, e.count);
+  if (e.type != 0)
+    charge(Cause::ShortLoop, timing::short_loop_extra(e.length, e.count, t_.short_loop_min_slots));
   if (pushed) {
     e.test = LoopTest::Exit;
     return;
@@ -234,12 +235,12 @@ inline void Core::loop_last_instruction(bool called) {
 }
 
 inline void Core::charge_branch_abort() {
-  extra_ += timing::BRANCH_ABORT_CYCLES;
+  charge(Cause::BranchAbort, t_.branch_abort_cycles);
 }
 
 inline void Core::charge_dag_stall() {
   dag_loaded_ = 0;  // at most one stall per instruction
-  extra_ += timing::DAG_LOAD_USE_STALL;
+  charge(Cause::DagStall, t_.dag_load_use_stall);
 }
 
 // The instruction fetched while `pc` executes: two slots ahead in program order.
@@ -258,8 +259,8 @@ inline uint32_t Core::fetch_address_during(uint32_t pc) const {
 
 inline bool Core::cache_lookup_fill(uint32_t fa) {
   if (s_.mode2 & mode2::CADIS) return false;
-  const unsigned set = fa & (timing::CACHE_SETS - 1);
-  for (int w = 0; w < timing::CACHE_WAYS; ++w) {
+  const unsigned set = fa & (int(timing::kDefault.cache_sets) - 1);
+  for (int w = 0; w < int(timing::kDefault.cache_ways); ++w) {
     if (cache_valid_[set][w] && cache_tag_[set][w] == fa) {
       cache_lru_[set] = uint8_t(1 - w);  // the other way is now least recently used
       return true;
@@ -282,10 +283,11 @@ inline void Core::charge_memory_conflicts(uint32_t pc) {
   bool fetch_conflict = false;
   if (pm_access_) fetch_conflict = true;  // PM data and the fetch share the PM bus
   if (dm_access_ && dm_block_ >= 0) {
-    if (pm_access_ && pm_block_ == dm_block_) extra_ += timing::BLOCK_CONFLICT_CYCLES;
+    if (pm_access_ && pm_block_ == dm_block_)
+      charge(Cause::BlockConflict, t_.block_conflict_cycles);
     if (!pm_access_ && fetch_block == dm_block_) fetch_conflict = true;
   }
-  if (fetch_conflict && !cache_lookup_fill(fa)) extra_ += timing::CACHE_MISS_CYCLES;
+  if (fetch_conflict && !cache_lookup_fill(fa)) charge(Cause::CacheMiss, t_.cache_miss_cycles);
 }
 
 inline bool Core::condition_slow(unsigned code) const {
@@ -315,7 +317,7 @@ inline bool Core::condition_slow(unsigned code) const {
 inline void Core::hold_interrupts() {
   // Called while instruction number instret_ executes: recognition resumes at the boundary
   // after the next SYSREG_EFFECT_LATENCY instructions.
-  hold_until_ = instret_ + 1 + timing::SYSREG_EFFECT_LATENCY;
+  hold_until_ = instret_ + 1 + t_.sysreg_effect_latency;
   if (s_.irptl & s_.imask) attention();
 }
 
@@ -325,7 +327,7 @@ inline void Core::branch(uint32_t target, bool delayed, bool is_call, uint32_t p
   if (is_call && !delayed) call_pc_ = pc;  // loop_end_checks: a CALL at e-2 or e
   if (delayed) {
     delay_target_ = target & 0xFFFFFFu;
-    delay_count_ = int(timing::DELAY_SLOTS) + 1;
+    delay_count_ = int(t_.delay_slots) + 1;
   } else {
     next_pc_ = target & 0xFFFFFFu;
     charge_branch_abort();

@@ -122,7 +122,10 @@ constexpr uint8_t NOT_A_DREG = 0xFF;
     }
     case Form::Type8Jump:
     case Form::Type8JumpRel: {
-      if (!condition(d.cond)) return;
+      if (!condition(d.cond)) {
+        charge_untaken();
+        return;
+      }
       const uint32_t target = d.form == Form::Type8JumpRel ? pc + uint32_t(d.imm) : uint32_t(d.imm);
       jump_modifiers(d);
       branch(target, d.db, d.call, pc);
@@ -135,7 +138,10 @@ constexpr uint8_t NOT_A_DREG = 0xFF;
       const bool c = condition(d.cond);
       const bool do_compute = d.else_branch ? !c : c;
       if (do_compute) run_compute(cc);
-      if (!c) return;
+      if (!c) {
+        charge_untaken();
+        return;
+      }
       if (d.form == Form::Type11Return) {
         do_return(d.rti != 0, d.db != 0, d.lr != 0);
         return;
@@ -164,6 +170,7 @@ constexpr uint8_t NOT_A_DREG = 0xFF;
         branch(target, false, false, pc);
         return;
       }
+      charge_untaken();
       note_dag_use(d.dm_i, d.dm_m);
       const uint32_t a = dag_address(d.dm_i, m_value(d.dm_m), false, true);
       uint64_t v = 0;
@@ -289,6 +296,7 @@ constexpr uint8_t NOT_A_DREG = 0xFF;
 // (CI): the current interrupt is no longer in service: status popped if it was pushed, its
 // IMASKP bit cleared, PC stack left alone (sharc.md §6.3).
 void Core::jump_modifiers(const Decoded& d) {
+  if (d.la || d.ci) charge(Cause::LoopAbortJump, t_.loop_abort_jump_extra);
   if (d.la && s_.loop_sp) {
     pop_pc();
     pop_loop();
@@ -327,7 +335,7 @@ void Core::jump_modifiers(const Decoded& d) {
     loop_end_checks(pc);
   }
   s_.pc = next_pc_;
-  cycle_ += timing::BASE_CYCLES + extra_;
+  cycle_ += t_.base_cycles + extra_;
   ++instret_;
 }
 
@@ -380,7 +388,7 @@ Core::Service Core::service(uint64_t limit) {
     attention_ = false;
     recompute_next_event();
     if (real_next_event_ == UINT64_MAX) return Service::Stop;
-    cycle_ = real_next_event_ < limit ? real_next_event_ : limit;
+    skip_idle_to(real_next_event_ < limit ? real_next_event_ : limit);
     return Service::Again;
   }
   return Service::Step;

@@ -61,7 +61,7 @@ void Core::load(const Image& image) {
 
 void Core::idle_until(uint64_t cycle) {
   // Never past an internal event (timer expiry, pin latch): run() handles those.
-  if (idle_ && cycle > cycle_) cycle_ = cycle < real_next_event_ ? cycle : real_next_event_;
+  if (idle_ && cycle > cycle_) skip_idle_to(cycle < real_next_event_ ? cycle : real_next_event_);
 }
 
 }  // namespace bdda::sharc::iss

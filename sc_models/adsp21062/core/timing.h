@@ -1,78 +1,90 @@
-// Every cycle-timing rule of the ADSP-21062 model lives here (and only here). Each constant or
-// function names its source (the ADSP-2106x User's Manual); the source and confidence of every rule
-// are listed in docs/sharc-timing.md. Tests in tests/iss/timing_test.cpp pin each one.
+// Every cycle-timing rule of the ADSP-21062 model lives here (and only here): the rules of
+// docs/sharc-timing.md §1 are the named parameters of TimingProfile, whose defaults are the
+// modelled values. Each parameter's rule number, plausible range, source and confidence are in
+// kTimingParameters (timing_profile.h); a profile is loaded at run time with `--timing FILE`
+// (docs/sharc-timing.md §1b). Tests in tests/iss/timing_test.cpp pin each rule.
 #pragma once
 
 #include <cstdint>
 
-namespace bdda::sharc::iss::timing {
+namespace bdda::sharc::iss {
 
-// One instruction per cycle with internal code/data and no conflict (sharc.md §9.1).
-constexpr uint32_t BASE_CYCLES = 1;
+// One plain struct: one member per rule parameter (names as in docs/sharc-timing.md §1 in
+// lower case). The defaults are the modelled values; every existing test runs with them.
+struct TimingProfile {
+  // 1: one instruction per cycle with internal code/data and no conflict (sharc.md §9.1).
+  uint32_t base_cycles = 1;
+  // 2: a taken non-delayed JUMP/CALL/RTS/RTI discards the two instructions in fetch and
+  // decode: 1 + 2 cycles (CORROBORATED by the (DB) pipeline figure and ADI's compiler).
+  uint32_t branch_abort_cycles = 2;
+  // 3: a delayed (DB) branch costs nothing extra; its two delay slots execute ([U-3-11]).
+  uint32_t delay_slots = 2;
+  // 4: a conditional branch that is not taken costs 1 cycle (sharc.md §9.2 [MEM]).
+  uint32_t untaken_branch_extra = 0;
+  // 5: JUMP (LA) / (CI) cost as a plain jump (not found in a source).
+  uint32_t loop_abort_jump_extra = 0;
+  // 6: DO UNTIL set-up costs one cycle (set-up cost [MEM]); back-edges are free [U-3-1].
+  uint32_t do_setup_extra = 0;
+  // 7: the termination test is made while e-2 executes (slots before the end; [U-3-18]).
+  uint32_t loop_test_offset = 2;
+  // 8: short counter loops occupy max(count * length, SHORT_LOOP_MIN_SLOTS) cycles when the
+  // body is shorter than that ([MEM low]).
+  uint32_t short_loop_min_slots = 3;
+  // 9: interrupt entry aborts the two instructions in fetch/decode (sharc.md §7.3 [MEM]).
+  uint32_t interrupt_entry_cycles = 2;
+  // 10: IRQ0-2 pins pass a synchroniser before they latch in IRPTL ([MEM low]).
+  uint32_t irq_pin_sync_cycles = 1;
+  // 11: VIRPT written by another master: cycles to the routine's first instruction [U-7.7.2].
+  uint32_t virpt_latency = 6;
+  // 12: no interrupt between a delayed branch and the end of its slots (1 = held; family).
+  uint32_t delay_slot_interrupt_hold = 1;
+  // 13: IDLE wake-up adds nothing beyond the interrupt entry ([MEM]).
+  uint32_t idle_wakeup_extra = 0;
+  // 14: MODE1/MODE2/IMASK/IRPTL/IMASKP writes take effect this many instructions later ([MEM]).
+  uint32_t sysreg_effect_latency = 1;
+  // 15: a DAG register loaded by one instruction and used by the next stalls ([MEM low]).
+  uint32_t dag_load_use_stall = 1;
+  // 16: two core accesses to one internal block in a cycle (sharc.md §9.3 [MEM medium]).
+  uint32_t block_conflict_cycles = 1;
+  // 17: instruction cache geometry ([U-3-40], [DS161]) and the miss cost ([MEM]).
+  uint32_t cache_sets = 16;
+  uint32_t cache_ways = 2;
+  uint32_t cache_miss_cycles = 1;
+  // 18: an external access takes EXTERNAL_BASE_CYCLES + the bank's wait states, combined with
+  // the device's ACK per the wait mode (sharc.md §8.3 [MEM]).
+  uint32_t external_base_cycles = 1;
+  // 19: IOP register accesses by the core (sharc.md §9.5 [unconfirmed]).
+  uint32_t iop_access_extra = 0;
+  // 20: the timer starts counting this many cycles after TIMEN / a TCOUNT write, and reloads
+  // from TPERIOD this many cycles after zero: period TPERIOD + TIMER_RELOAD_CYCLES ([MEM]).
+  uint32_t timer_start_latency = 1;
+  uint32_t timer_reload_cycles = 1;
 
-// A taken non-delayed JUMP/CALL/RTS/RTI discards the two instructions in fetch and decode:
-// 1 + 2 cycles (sharc-timing.md §1, CORROBORATED by the (DB) pipeline figure and ADI's compiler).
-constexpr uint32_t BRANCH_ABORT_CYCLES = 2;
-// A delayed (DB) branch costs nothing extra; its two delay slots execute (CONFIRMED [U-3-11]).
-constexpr uint32_t DELAY_SLOTS = 2;
-// A conditional branch that is not taken costs 1 cycle (sharc.md §9.2 [MEM]).
-constexpr uint32_t UNTAKEN_BRANCH_EXTRA = 0;
+  bool operator==(const TimingProfile& o) const;
+  bool operator!=(const TimingProfile& o) const { return !(*this == o); }
+};
 
-// DO UNTIL set-up costs one cycle; back-edges of loops cost nothing (CONFIRMED zero overhead
-// [U-3-1]; set-up cost [MEM]).
-constexpr uint32_t DO_SETUP_EXTRA = 0;
+namespace timing {
 
-// Short counter loops: the e-2 termination test needs three fetch slots, so a loop body shorter
-// than that occupies max(count * length, 3) cycles (1-instruction loop with count 1 or 2,
-// 2-instruction loop with count 1). [MEM low]: sharc.md §9.2 / sharc-timing.md §3 NOT FOUND.
-constexpr uint32_t SHORT_LOOP_MIN_SLOTS = 3;
-inline uint32_t short_loop_extra(uint32_t length, uint32_t count) {
-  if (length >= 3) return 0;
+// The rule parameters as constants of the default profile (what the tests derive from).
+constexpr TimingProfile kDefault{};
+
+// Rule 8: extra cycles of a finished short counter loop: a body shorter than min_slots fetch
+// slots occupies max(count * length, min_slots) cycles.
+inline uint32_t short_loop_extra(uint32_t length, uint32_t count,
+                                 uint32_t min_slots = kDefault.short_loop_min_slots) {
+  if (length >= min_slots) return 0;
   const uint64_t slots = uint64_t(length) * count;
-  return slots >= SHORT_LOOP_MIN_SLOTS ? 0 : uint32_t(SHORT_LOOP_MIN_SLOTS - slots);
+  return slots >= min_slots ? 0 : uint32_t(min_slots - slots);
 }
 
-// Interrupt entry: the two instructions in fetch/decode are aborted, like a non-delayed CALL
-// (sharc.md §7.3 [MEM]; family figure 4-cycle stall [H368-4-66]).
-constexpr uint32_t INTERRUPT_ENTRY_CYCLES = 2;
-// External IRQ pins pass a one-cycle synchroniser before they are latched in IRPTL; internal
-// sources (timer, IRPTL writes) do not (sharc.md §7.3 [MEM low]).
-constexpr uint32_t IRQ_PIN_SYNC_CYCLES = 1;
-// Vector interrupt written by another bus master: at least six cycles until the first
-// instruction of its routine, five of them NOPs (CONFIRMED [U-7.7.2]).
-constexpr uint32_t VIRPT_LATENCY = 6;
-// RTI non-delayed: 3 cycles, i.e. the ordinary branch abort (sharc.md §9.2 [MEM]).
-// IDLE wake-up: the interrupt is taken at once, with the ordinary entry cost ([MEM]).
-constexpr uint32_t IDLE_WAKEUP_EXTRA = 0;
-
-// A write to MODE1 / MODE2 / IMASK / IRPTL / IMASKP takes effect one instruction later: the
-// next instruction still runs with the old register banks, and no interrupt is recognised
-// between the writing instruction and the next one (sharc.md §7.4 [MEM]; practitioner code
-// [LJ] relies on the new bank from the second instruction after the write).
-constexpr uint32_t SYSREG_EFFECT_LATENCY = 1;
-
-// A DAG register (I/M/L/B) loaded by one instruction and used for address generation by the
-// very next instruction stalls one cycle (sharc.md §5.5 [MEM low]).
-constexpr uint32_t DAG_LOAD_USE_STALL = 1;
-
-// Two core accesses to one internal block in one cycle (DM data + PM data, or DM data + the
-// instruction fetch) cost one extra cycle (sharc.md §9.3 [MEM medium], port structure
-// CONFIRMED [U-5-1]).
-constexpr uint32_t BLOCK_CONFLICT_CYCLES = 1;
-// A PM-bus data access collides with the instruction fetch of the same cycle (the instruction
-// two slots later). The instruction cache (32 entries, 2 ways x 16 sets by address bits 3..0,
-// LRU, filled only with such instructions) hides a hit; a miss costs one cycle
-// ([U-3-40] CONFIRMED for fill/LRU/which instruction; size family [DS161]; miss cost [MEM]).
-constexpr int CACHE_SETS = 16;
-constexpr int CACHE_WAYS = 2;
-constexpr uint32_t CACHE_MISS_CYCLES = 1;
-
-// External accesses: the bank's wait mode (WAIT register, sharc.md §8.3 [MEM]) combines the
-// device's ACK-determined cycle count with the programmed wait states.
+// Rule 18: external accesses: the bank's wait mode (WAIT register, sharc.md §8.3 [MEM])
+// combines the device's ACK-determined cycle count with the programmed wait states.
 //   mode 00: ACK only, 01: internal wait states only, 10: both (the longer), 11: either (the
 //   shorter). Returns the total cycles of the access (>= 1).
-inline uint32_t external_cycles(uint32_t wait_mode, uint32_t wait_states, uint32_t device_cycles) {
-  const uint32_t internal = 1 + wait_states;
+inline uint32_t external_cycles(uint32_t wait_mode, uint32_t wait_states, uint32_t device_cycles,
+                                uint32_t base_cycles = kDefault.external_base_cycles) {
+  const uint32_t internal = base_cycles + wait_states;
   if (device_cycles == 0) device_cycles = 1;
   switch (wait_mode & 3) {
     case 0:
@@ -101,14 +113,5 @@ inline void wait_fields(uint32_t wait, int region, uint32_t& mode, uint32_t& sta
   states = (f >> 2) & 7;
 }
 
-// IOP register accesses by the core add no cycles (sharc.md §9.5 [unconfirmed]).
-constexpr uint32_t IOP_ACCESS_EXTRA = 0;
-
-// Timer (sharc.md §7.5 [MEM medium]): TCOUNT decrements once per cycle while MODE2.TIMEN = 1,
-// starting in the cycle after the instruction that set TIMEN (or wrote TCOUNT); when it reaches
-// 0 TMZHI and TMZLI latch, and in the next cycle TCOUNT reloads from TPERIOD: a period of
-// TPERIOD + 1 cycles.
-constexpr uint32_t TIMER_START_LATENCY = 1;
-constexpr uint32_t TIMER_RELOAD_CYCLES = 1;
-
-}  // namespace bdda::sharc::iss::timing
+}  // namespace timing
+}  // namespace bdda::sharc::iss
