@@ -111,7 +111,10 @@ void write_sensitivity(const std::string& dir, const json& s, std::ostream& md) 
                       num(hi, "block_cycles", "{:.1f}"), f(lo), f(hi));
     const double a = lo.contains("error") ? f0 : lo["f"].get<double>();
     const double b = hi.contains("error") ? f0 : hi["f"].get<double>();
-    bars.push_back({r["name"].get<std::string>(), a, b});
+    std::string label = r["name"].get<std::string>();
+    if (lo.contains("error") || hi.contains("error"))
+      label += lo.contains("error") ? " (low end: run failed)" : " (high end: run failed)";
+    bars.push_back({label, a, b});
   }
   md << "\n";
   // Tornado: widest swing on top.
@@ -141,7 +144,7 @@ void write_sensitivity(const std::string& dir, const json& s, std::ostream& md) 
         "boxxyerror fill solid 0.6 lc rgb '#3060c0'"},
        {"tornado.dat", "(($4+$5)/2):1:4:5:($1-0.35):($1+0.35)", "rule at the high end",
         "boxxyerror fill solid 0.6 lc rgb '#c04030'"}},
-      fmt::format("set ytics ({})\nset yrange [0.3:{}]\nset key bottom right\n"
+      fmt::format("set ytics ({})\nset yrange [0.3:{}]\nset key below\nset offsets 1, 1, 0, 0\n"
                   "set arrow from {}, graph 0 to {}, graph 1 nohead dt 2\nset grid x",
                   ytics, bars.size() + 0.7, f0, f0),
       false};

@@ -45,6 +45,9 @@ BoardRun run_board(const BoardConfig& config, const MotionProgram& program,
   r.cycles = board.dsp.cycles();
   r.core_cycles = board.dsp.core().cycle();
   r.cycles_by_cause = board.dsp.core().cycles_by_cause();
+  // The cycles the wrapper slept in IDLE (Adsp21062::cycles) are idle too: the causes sum to
+  // r.cycles.
+  r.cycles_by_cause[int(sharc::iss::Cause::Idle)] += r.cycles - r.core_cycles;
   r.instructions = board.dsp.instructions();
   r.dsp_accesses = board.dsp.external_accesses();
   r.dsp_busy_stalls = board.dsp.busy_stalls();
