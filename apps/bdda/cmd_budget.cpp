@@ -10,15 +10,18 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "bdda/budget/budget.h"
+#include "bdda/budget/capture.h"
 #include "bdda/error.h"
 #include "bdda/golden/gcode.h"
 #include "bdda/golden/methods.h"
 #include "bdda/io/output_file.h"
 #include "bdda/report/gnuplot.h"
 #include "board_job.h"
+#include "budget_compare.h"
 #include "budget_sensitivity.h"
 #include "command.h"
 #include "dpram_protocol.h"
@@ -38,6 +41,9 @@ struct BudgetArgs {
   std::string timing;              // --timing FILE
   bdda::sharc::iss::TimingProfileFile profile;
   bool sensitivity = false;
+  std::string compare;  // --compare CAPTURE.csv
+  double samplerate = 0;
+  std::string isr_channel;
 };
 
 // The profiled run (in a child): everything the report needs, as JSON.
@@ -244,6 +250,14 @@ bdda::cli::Command reg("budget", [](CLI::App& app) {
                   "tick drawn in the timeline (0: mid-motion)");
   sub->add_flag("!--no-measure", a->measure, "skip the measured maximum feed");
   bdda::cli::add_timing_option(sub, a->timing);
+  sub->add_option("--compare", a->compare,
+                  "a logic-analyser capture of the ISR flag (sigrok-cli CSV): compare its pulse "
+                  "widths and periods with the prediction, fit the guessed rules (implies "
+                  "--sensitivity), write calibrated.json");
+  sub->add_option("--samplerate", a->samplerate,
+                  "sample rate of the capture in Hz (default: its '; Samplerate:' header)");
+  sub->add_option("--isr-channel", a->isr_channel,
+                  "the capture's column of the ISR flag (default: the first channel)");
   sub->add_flag("--sensitivity", a->sensitivity,
                 "rerun the budget with each guessed timing rule at the ends of its range: table, "
                 "tornado plot (tornado.png) and the share of cycles on guessed rules");
@@ -256,6 +270,14 @@ bdda::cli::Command reg("budget", [](CLI::App& app) {
                              {{"--out budget.md", a->out + "/budget.md"},
                               {"--out budget.json", a->out + "/budget.json"}});
     a->profile = bdda::cli::timing_profile(a->timing);
+    std::optional<bdda::budget::Capture> capture;
+    if (!a->compare.empty()) {  // read it first: a bad capture fails before the long runs
+      if (a->samplerate < 0)
+        throw bdda::ValidationError("--samplerate must be > 0 Hz, got " +
+                                    std::to_string(a->samplerate));
+      capture = bdda::budget::read_sigrok_csv(a->compare, a->samplerate);
+      a->sensitivity = true;
+    }
     const auto job = bdda::cli::load_job(a->motion);
     if (bdda::plan_blocks(job.program).total == 0)
       throw bdda::ValidationError("program '" + job.program.name +
@@ -312,6 +334,10 @@ bdda::cli::Command reg("budget", [](CLI::App& app) {
           a->profile, j,
           [&](const bdda::sharc::iss::TimingProfile& t) { return profile_at(feed, t); });
     }
+    bdda::sharc::iss::TimingProfileFile calibrated;
+    if (capture)
+      j["compare"] = bdda::cli::compare_capture(*capture, a->isr_channel, j, a->clock_mhz * 1e6,
+                                                job.dt_ms, a->profile, calibrated);
     std::filesystem::create_directories(a->out);
     std::ostringstream md;
     md << "# Timing budget\n\n"
@@ -356,6 +382,11 @@ bdda::cli::Command reg("budget", [](CLI::App& app) {
     md << "\n";
     write_plots(a->out, j, job.dt_ms, md);
     if (j.contains("sensitivity")) bdda::cli::write_sensitivity(a->out, j["sensitivity"], md);
+    if (capture) {
+      bdda::cli::write_comparison(j["compare"], md);
+      bdda::io::write_file(a->out + "/calibrated.json",
+                           bdda::sharc::iss::timing_profile_json(calibrated));
+    }
     bdda::io::write_file(a->out + "/budget.md", md.str());
     bdda::io::write_file(a->out + "/budget.json", j.dump(2) + "\n");
     if (!a->motion.summary.empty()) bdda::io::write_file(a->motion.summary, j.dump(2) + "\n");

@@ -29,3 +29,32 @@ add_test(NAME timing.budget_sensitivity_check
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_sensitivity.cmake)
 set_tests_properties(timing.budget_sensitivity_check PROPERTIES
                      FIXTURES_REQUIRED timing_sensitivity LABELS timing)
+
+# Calibration (docs/timing-budget.md): a hand-made sigrok CSV at 40 MHz with three ISR flag
+# pulses of 2625, 2625 and 3000 ns = 105, 105 and 120 cycles (min / mean / max 105 / 110 / 120)
+# 100 us apart. The default profile predicts 103 / 103.6 / 118; INTERRUPT_ENTRY_CYCLES = 4
+# adds 2 to every ISR (rule 9): 105 / 105.6 / 120, the best of the two varied parameters
+# (EXTERNAL_BASE_CYCLES = 2 gives 116 / 116.9 / 133), residual mean +4.4.
+bdda_check(NAME timing.budget_compare LABELS timing SETUP timing_compare
+           COMMAND bdda budget --case paper --dt-ms 0.1 --no-measure
+                   --timing ${data}/vary_entry_ext.json --compare ${data}/capture_hand.csv
+                   --out ${out}/compare
+           OUTPUT "\\| ISR cycles min / mean / max \\| 105.0 / 110.0 / 120.0 \\| 103 / 103.6 / 118 \\|"
+                  "\\| tick period \\(ms\\) min / mean / max \\| 0.100000 / 0.100000 / 0.100000 \\| 0.1 \\|"
+                  "Fit: `INTERRUPT_ENTRY_CYCLES` \\(rule 9\\) = 4 instead of 2. Residuals \\(measured - fitted ISR cycles\\) min / mean / max: \\+0.0 / \\+4.4 / \\+0.0"
+           CREATES ${out}/compare/calibrated.json)
+# The calibrated profile is a valid profile file: run_smoke.asm's cycles do not depend on rule 9.
+bdda_check(NAME timing.calibrated_profile_loads LABELS timing REQUIRES timing_compare
+           COMMAND bdda sharc-run ${PROJECT_SOURCE_DIR}/tests/iss/data/run_smoke.asm
+                   --timing ${out}/compare/calibrated.json
+           OUTPUT "cycles: 23\n")
+foreach(bad "bad_value.csv:5:2: error: channel D0: '2' is not 0 or 1"
+            "bad_columns.csv:4: error: 2 columns, the label line has 3"
+            "backwards.csv:5:1: error: time goes backwards \\('25'\\)"
+            "no_rate.csv:1:1: error: the time column 'Time \\(sample_rate\\)' needs the sample rate")
+  string(REGEX MATCH "^[a-z_]+" name "${bad}")
+  bdda_check(NAME timing.capture_${name} LABELS timing EXIT 1
+             COMMAND bdda budget --case paper --no-measure --compare ${data}/capture_${name}.csv
+                     --out ${out}/capture_${name}
+             OUTPUT "capture_${bad}")
+endforeach()
