@@ -136,6 +136,10 @@ start:
         BIT SET MODE2 IRQ2_EDGE;
         BIT SET IMASK IMASK_IRQS;
         BIT SET MODE1 IRPTEN;
+#ifdef BDDA_ISR_FLAG
+        /* Calibration (docs/timing-budget.md): FLAG0 is an output, high during the timer ISR. */
+        BIT SET MODE2 0x8000;                   /* MODE2.FLG0O */
+#endif
 
 /* ---- Wait for cycle start ------------------------------------------------------------------ */
 wait_start:
@@ -550,6 +554,10 @@ halt:
 
 /* ==== Timer ISR: feed filter and selection, one run per tick (contract §4) ================ */
 timer_isr:
+#ifdef BDDA_ISR_FLAG
+        /* FLAG0 high from here; RTI pops ASTAT (pushed at entry, FLG0 low) and drops it. */
+        BIT SET ASTAT 0x80000;                  /* ASTAT.FLG0 */
+#endif
         R8 = DM(v_state);
         R9 = DP_ST_MOVING;
         COMP(R8, R9);

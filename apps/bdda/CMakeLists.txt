@@ -3,6 +3,7 @@
 file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 add_executable(bdda main.cpp command.cpp motion_options.cpp board_job.cpp regress_paths.cpp
                regress_coverage.cpp timing_option.cpp budget_sensitivity.cpp budget_compare.cpp
+               flags_csv.cpp
                ${command_sources})
 target_include_directories(bdda PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(bdda PRIVATE BDDA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

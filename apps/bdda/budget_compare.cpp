@@ -69,16 +69,37 @@ json compare_capture(const budget::Capture& capture, const std::string& channel,
       throw ValidationError("--isr-channel " + channel + ": the capture has no such channel");
     ch = std::size_t(it - capture.channels.begin());
   }
-  const auto p = budget::pulses(capture, ch);
-  if (p.widths.empty())
-    throw ValidationError("the capture's channel " + capture.channels[ch] +
-                          " has no complete high pulse (the ISR flag)");
-  const Stats measured = stats_of(p.widths, clock_hz);  // cycles
-  const Stats period = stats_of(p.periods, 1e3);        // ms
+  auto p = budget::pulses(capture, ch);
   const Stats predicted = isr_of(budget);
+  // The flag (firmware/bdda.asm, BDDA_ISR_FLAG) changes when the instruction that changes it
+  // ends: it rises after the ISR's first instruction (the flag's own, which the profiled
+  // firmware does not have) and falls at the end of RTI. Before the rise: the entry (rule 9)
+  // and the vector's JUMP (1 + rule 2). So the profiler's ISR cycles are
+  // width + entry + 1 + abort.
+  auto offset = [](const iss::TimingProfile& t) {
+    return double(t.interrupt_entry_cycles) + 1.0 + t.branch_abort_cycles;
+  };
+  // Ticks without motion leave the ISR after a few instructions: only pulses of at least half
+  // the predicted shortest ISR count.
+  std::vector<double> widths;
+  const double shortest = (predicted.min - offset(base.profile)) / 2 / clock_hz;
+  for (double w : p.widths)
+    if (w >= shortest) widths.push_back(w);
+  if (widths.empty())
+    throw ValidationError("the capture's channel " + capture.channels[ch] +
+                          " has no complete high pulse as long as an ISR with motion");
+  const Stats width = stats_of(widths, clock_hz);  // cycles
+  auto as_isr = [&](const iss::TimingProfile& t) {
+    const double o = offset(t);
+    return Stats{width.min + o, width.mean + o, width.max + o};
+  };
+  const Stats measured = as_isr(base.profile);
+  const Stats period = stats_of(p.periods, 1e3);  // ms
   json out = {
       {"channel", capture.channels[ch]},
-      {"pulses", p.widths.size()},
+      {"pulses", widths.size()},
+      {"pulses_dropped", p.widths.size() - widths.size()},
+      {"flag_width_cycles", stats_json(width)},
       {"isr_cycles_measured", stats_json(measured)},
       {"isr_cycles_predicted", stats_json(predicted)},
       {"isr_difference", stats_json({measured.min - predicted.min, measured.mean - predicted.mean,
@@ -101,9 +122,15 @@ json compare_capture(const budget::Capture& capture, const std::string& channel,
         {r["high"]["value"].get<double>(), isr_of(r["high"])}};
     std::sort(pts.begin(), pts.end(),
               [](const auto& a, const auto& b) { return a.first < b.first; });
+    const iss::TimingParameter* prm = nullptr;
+    for (const auto& q : iss::kTimingParameters)
+      if (r["name"] == q.name) prm = &q;
     for (int v = int(pts.front().first); v <= int(pts.back().first); ++v) {
       const Stats s = interpolate(pts, v);
-      const double e = score(s, measured);
+      iss::TimingProfile t = base.profile;
+      if (prm) t.*prm->member = uint32_t(v);
+      const Stats m = as_isr(t);  // the same pulses, read under this candidate's rules
+      const double e = score(s, m);
       if (e < best - 1e-9) {
         best = e;
         fit = {{"parameter", r["name"]},
@@ -111,8 +138,7 @@ json compare_capture(const budget::Capture& capture, const std::string& channel,
                {"value", v},
                {"was", r["value"]},
                {"isr_cycles_fitted", stats_json(s)},
-               {"residuals",
-                stats_json({measured.min - s.min, measured.mean - s.mean, measured.max - s.max})}};
+               {"residuals", stats_json({m.min - s.min, m.mean - s.mean, m.max - s.max})}};
       }
     }
   }
@@ -129,8 +155,13 @@ json compare_capture(const budget::Capture& capture, const std::string& channel,
 void write_comparison(const json& c, std::ostream& md) {
   const auto &m = c["isr_cycles_measured"], &p = c["isr_cycles_predicted"];
   md << "## Calibration against a capture\n\n";
-  md << fmt::format("Channel `{}`: {} ISR pulses.\n\n", c["channel"].get<std::string>(),
-                    c["pulses"].get<int>());
+  md << fmt::format(
+      "Channel `{}`: {} ISR pulses ({} shorter ones of ticks without motion left out), flag "
+      "high {:.1f} / {:.1f} / {:.1f} cycles (min / mean / max); as ISR cycles (+ the entry and the "
+      "vector's JUMP):\n\n",
+      c["channel"].get<std::string>(), c["pulses"].get<int>(), c["pulses_dropped"].get<int>(),
+      c["flag_width_cycles"]["min"].get<double>(), c["flag_width_cycles"]["mean"].get<double>(),
+      c["flag_width_cycles"]["max"].get<double>());
   md << "| quantity | measured | predicted |\n|---|---|---|\n";
   md << fmt::format(
       "| ISR cycles min / mean / max | {:.1f} / {:.1f} / {:.1f} | {:.0f} / {:.1f} / "

@@ -24,6 +24,7 @@
 #include "board_job.h"
 #include "command.h"
 #include "dpram_protocol.h"
+#include "flags_csv.h"
 #include "motion_options.h"
 #include "paper_paths.h"
 #include "timing_option.h"
@@ -43,9 +44,10 @@ struct BoardArgs {
   double clock_mhz = 40;
   std::string vcd;
   std::string firmware;
-  bool fpga = false;   // the FPGA variant (cmd_board_fpga.cpp) in the DSP's place
-  std::string fst;     // its FST waves
-  std::string timing;  // --timing FILE
+  bool fpga = false;      // the FPGA variant (cmd_board_fpga.cpp) in the DSP's place
+  std::string fst;        // its FST waves
+  std::string timing;     // --timing FILE
+  std::string flags_csv;  // --flags-csv FILE
 };
 
 BoardJob paper_job(const bdda::Program& program, std::int32_t feed, int taps) {
@@ -85,9 +87,13 @@ bdda::cli::Command reg("board", [](CLI::App& app) {
                 "--clock-mhz is its clock (default 50)");
   sub->add_option("--fst", args->fst, "with --fpga: FST waves (see waves/fpga_board.gtkw)");
   bdda::cli::add_timing_option(sub, args->timing);
+  sub->add_option("--flags-csv", args->flags_csv,
+                  "the DSP's FLAG pins as a sigrok-cli CSV (firmware built with -D BDDA_ISR_FLAG: "
+                  "FLAG0 high during the timer ISR), for `bdda budget --compare`");
   sub->callback([args, sub] {
     if (args->fpga) {
-      if (!args->vcd.empty() || !args->firmware.empty() || !args->timing.empty())
+      if (!args->vcd.empty() || !args->firmware.empty() || !args->timing.empty() ||
+          !args->flags_csv.empty())
         throw bdda::ValidationError(
             "--vcd, --firmware and --timing are for the DSP board, not --fpga");
       bdda::cli::check_outputs(args->motion, {}, {{"--fst", args->fst}});
@@ -98,7 +104,7 @@ bdda::cli::Command reg("board", [](CLI::App& app) {
     if (!args->fst.empty())
       throw bdda::ValidationError("--fst is for --fpga (the DSP board: --vcd)");
     bdda::cli::check_outputs(args->motion, {{"--firmware", args->firmware}},
-                             {{"--vcd", args->vcd}});
+                             {{"--vcd", args->vcd}, {"--flags-csv", args->flags_csv}});
     const auto job = bdda::cli::load_job(args->motion);
     // The bound of firmware/bdda.asm's ring; another image (--firmware) answers for itself.
     if (args->firmware.empty()) bdda::cli::check_ring_budget(job.feed, job.taps, job.dt_ms);
@@ -106,13 +112,24 @@ bdda::cli::Command reg("board", [](CLI::App& app) {
     auto board = make_job(job.program, job.feed, job.taps, job.dt_ms, args->clock_mhz,
                           golden.samples.size());
     board.config.timing = bdda::cli::timing_profile(args->timing).profile;
-    const auto image = firmware_image(args->firmware);
+    // --flags-csv: the firmware with its ISR flag, and a VCD (the flags come from it).
+    const auto image = args->flags_csv.empty() || !args->firmware.empty()
+                           ? firmware_image(args->firmware)
+                           : firmware_image("", {{"BDDA_ISR_FLAG", "1"}});
     std::optional<bdda::io::OutputFile> vcd;
+    const std::string flags_vcd = args->flags_csv + ".vcd.tmp";
     if (!args->vcd.empty()) {
       vcd.emplace(args->vcd);
       board.config.vcd_file = vcd->temp_path();  // renamed onto --vcd once complete
+    } else if (!args->flags_csv.empty()) {
+      board.config.vcd_file = flags_vcd;
     }
     const auto r = bdda::sc::run_board(board.config, board.program, image, board.limit);
+    if (!args->flags_csv.empty()) {
+      bdda::cli::vcd_flags_to_sigrok_csv(board.config.vcd_file, args->flags_csv,
+                                         args->clock_mhz * 1e6);
+      if (!vcd) std::filesystem::remove(flags_vcd);
+    }
     if (vcd) vcd->commit_external();
     bdda::Trace trace = to_trace(r.samples);
     const std::string divergence = bdda::first_divergence(golden, trace);

@@ -239,13 +239,17 @@ void Adsp21062::run_traced(uint64_t limit) {
     const uint64_t ran = core_.run(core_.idle() ? slice_limit_ - at : 1);
     if (ran == 0) break;  // asleep in IDLE
     const DspState now_state = dsp_state();
-    if (now_state != last) {
+    // FLAG outputs too (the ISR flag of docs/timing-budget.md, "Calibration"): at their cycle.
+    const iss::State& cs = core_.state();
+    const uint8_t flags = static_cast<uint8_t>(((cs.astat >> 19) & (cs.mode2 >> 15)) & 0xF);
+    if (now_state != last || flags != flags_out_seen_) {
       last = now_state;
       const sc_time t = time_of(cycles());
       if (t > sc_core::sc_time_stamp() && t < pending_horizon()) {
         wait(t - sc_core::sc_time_stamp());
       }
       publish_state();
+      publish_flags();
     }
   }
 }
@@ -292,6 +296,8 @@ void Adsp21062::trace(sc_core::sc_trace_file* tf) {
   sc_core::sc_trace(tf, state_, prefix + "state");
   sc_core::sc_trace(tf, pc_, prefix + "pc");
   for (int p = 0; p < 3; ++p) sc_core::sc_trace(tf, irq[p], prefix + "irq" + std::to_string(p));
+  for (int f = 0; f < 4; ++f)
+    sc_core::sc_trace(tf, flag_out[f], prefix + "flag" + std::to_string(f));
 }
 
 }  // namespace bdda::sc

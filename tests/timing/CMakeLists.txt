@@ -31,18 +31,32 @@ set_tests_properties(timing.budget_sensitivity_check PROPERTIES
                      FIXTURES_REQUIRED timing_sensitivity LABELS timing)
 
 # Calibration (docs/timing-budget.md): a hand-made sigrok CSV at 40 MHz with three ISR flag
-# pulses of 2625, 2625 and 3000 ns = 105, 105 and 120 cycles (min / mean / max 105 / 110 / 120)
-# 100 us apart. The default profile predicts 103 / 103.6 / 118; INTERRUPT_ENTRY_CYCLES = 4
-# adds 2 to every ISR (rule 9): 105 / 105.6 / 120, the best of the two varied parameters
-# (EXTERNAL_BASE_CYCLES = 2 gives 116 / 116.9 / 133), residual mean +4.4.
+# pulses of 2625, 2625 and 3000 ns = 105, 105 and 120 cycles, 100 us apart. As ISR cycles (the
+# flag rises after the entry, 2 cycles by rule 9, and the vector's JUMP, 3 by rule 2): 110 /
+# 115 / 125 (min / mean / max). The default profile predicts 103 / 103.6 / 118; of the two
+# varied parameters EXTERNAL_BASE_CYCLES = 2 (116 / 116.9 / 133 in the sensitivity run) is
+# closer, INTERRUPT_ENTRY_CYCLES moves the prediction and the reading of the flag alike.
 bdda_check(NAME timing.budget_compare LABELS timing SETUP timing_compare
            COMMAND bdda budget --case paper --dt-ms 0.1 --no-measure
                    --timing ${data}/vary_entry_ext.json --compare ${data}/capture_hand.csv
                    --out ${out}/compare
-           OUTPUT "\\| ISR cycles min / mean / max \\| 105.0 / 110.0 / 120.0 \\| 103 / 103.6 / 118 \\|"
+           OUTPUT "flag high 105.0 / 110.0 / 120.0 cycles"
+                  "\\| ISR cycles min / mean / max \\| 110.0 / 115.0 / 125.0 \\| 103 / 103.6 / 118 \\|"
                   "\\| tick period \\(ms\\) min / mean / max \\| 0.100000 / 0.100000 / 0.100000 \\| 0.1 \\|"
-                  "Fit: `INTERRUPT_ENTRY_CYCLES` \\(rule 9\\) = 4 instead of 2. Residuals \\(measured - fitted ISR cycles\\) min / mean / max: \\+0.0 / \\+4.4 / \\+0.0"
+                  "Fit: `EXTERNAL_BASE_CYCLES` \\(rule 18\\) = 2 instead of 1. Residuals \\(measured - fitted ISR cycles\\) min / mean / max: -6.0 / -1.9 / -8.0"
            CREATES ${out}/compare/calibrated.json)
+# End to end: the board model under EXTERNAL_BASE_CYCLES = 2, with the firmware's ISR flag
+# (-D BDDA_ISR_FLAG), its VCD's FLAG0 exported as a sigrok CSV, fed back to the budget of the
+# default rules: the fit recovers EXTERNAL_BASE_CYCLES = 2 with no residual.
+bdda_check(NAME timing.board_flags_csv LABELS timing SETUP timing_flags
+           COMMAND bdda board --case paper --trace ${out}/flags_board.csv
+                   --timing ${data}/external2.json --flags-csv ${out}/flags.csv
+           CREATES ${out}/flags.csv)
+bdda_check(NAME timing.budget_compare_round_trip LABELS timing REQUIRES timing_flags
+           COMMAND bdda budget --case paper --no-measure --timing ${data}/vary_entry_ext.json
+                   --compare ${out}/flags.csv --out ${out}/round_trip
+           OUTPUT "Fit: `EXTERNAL_BASE_CYCLES` \\(rule 18\\) = 2 instead of 1. Residuals \\(measured - fitted ISR cycles\\) min / mean / max: [-+]0.0 / [-+]0.0 / [-+]0.0"
+                  "\\| tick period \\(ms\\) min / mean / max \\| 1.99999[0-9] / 2.000000 / 2.00000[0-9] \\| 2 \\|")
 # The calibrated profile is a valid profile file: run_smoke.asm's cycles do not depend on rule 9.
 bdda_check(NAME timing.calibrated_profile_loads LABELS timing REQUIRES timing_compare
            COMMAND bdda sharc-run ${PROJECT_SOURCE_DIR}/tests/iss/data/run_smoke.asm
