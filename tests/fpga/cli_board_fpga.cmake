@@ -40,7 +40,7 @@ endif()
 execute_process(COMMAND ${BDDA} board --fpga --case paper --vcd ${WORK}/x.vcd
                         --trace ${WORK}/bad.csv
                 RESULT_VARIABLE rc ERROR_VARIABLE err)
-if(rc EQUAL 0 OR NOT err MATCHES "bdda: error: --vcd and --firmware are for the DSP board")
+if(rc EQUAL 0 OR NOT err MATCHES "bdda: error: --vcd, --firmware and --timing are for the DSP board")
   message(FATAL_ERROR "bdda board --fpga --vcd should fail (${rc}): ${err}")
 endif()
 
