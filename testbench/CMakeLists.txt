@@ -39,12 +39,15 @@ verilate(bdda_rtl_model TRACE_FST
                  --assert +define+BDDA_ASSERTIONS)
 set_target_properties(bdda_rtl_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-add_library(bdda_rtl STATIC ${CMAKE_CURRENT_SOURCE_DIR}/harness.cpp)
+# fst_output.cpp: FST waves through bdda_io's OutputFile, checked with the bundled FST reader.
+add_library(bdda_rtl STATIC ${CMAKE_CURRENT_SOURCE_DIR}/harness.cpp
+                            ${CMAKE_CURRENT_SOURCE_DIR}/fst_output.cpp)
 target_include_directories(bdda_rtl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # Verilator's headers are not -Wextra clean: see them as system headers.
 target_include_directories(bdda_rtl SYSTEM PRIVATE ${BDDA_RTL_VDIR} ${BDDA_RTL_FAST_VDIR}
                                                     ${VERILATOR_ROOT}/include)
-target_link_libraries(bdda_rtl PUBLIC bdda_golden PRIVATE bdda_rtl_model bdda_warnings fmt::fmt)
+target_link_libraries(bdda_rtl PUBLIC bdda_golden PRIVATE bdda_rtl_model bdda_io bdda_warnings
+                                                          fmt::fmt)
 bdda_cli_link(bdda_rtl)
 
 # The coverage build of the same model (line and toggle coverage, `verilator_coverage`) and a

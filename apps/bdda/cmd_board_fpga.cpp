@@ -11,6 +11,7 @@
 #include "bdda/golden/feed_filter.h"
 #include "bdda/golden/methods.h"
 #include "bdda/golden/trace.h"
+#include "bdda/rtl/fst_output.h"
 #include "board_fpga.h"
 #include "board_job.h"
 #include "command.h"
@@ -22,16 +23,28 @@ namespace bdda::cli {
 
 namespace {
 
+std::string lost(const bdda::sc::FpgaBoardRun& r) {
+  if (r.lost_timer_interrupts == 0) return {};
+  return std::to_string(r.lost_timer_interrupts) + " of " + std::to_string(r.timer_ticks) +
+         " timer interrupts were lost; ";
+}
+
 std::string verdict(const bdda::sc::FpgaBoardRun& r) {
-  return host_verdict(r.host, r.simulated_seconds, "FPGA");
+  return lost(r) + host_verdict(r.host, r.simulated_seconds, "FPGA");
+}
+
+bool fpga_failed(const bdda::sc::FpgaBoardRun& r) {
+  return r.host.stop != bdda::sc::HostStop::done || r.lost_timer_interrupts > 0;
 }
 
 // The "FPGA board (SystemC)" column of `bdda paper` (50 MHz, 2 ms): each run in a child process,
 // since SystemC elaborates once per process.
 std::string paper_run(const Program& program, std::int32_t feed, int taps, const std::string& fst) {
-  return in_child([&] {
+  // The parent owns the output (its signal handler removes the temporary); the child writes it.
+  bdda::rtl::FstOutput waves(fst);
+  const std::string text = in_child([&] {
     bdda::sc::FpgaBoardConfig config;
-    config.fst_file = fst;
+    config.fst_file = waves.writer_path();
     const auto golden_ticks = run_buffered_dda(program, feed, taps).samples.size();
     const auto r = bdda::sc::run_fpga_board(config, motion_program(program, feed, taps),
                                             time_limit(config.timer_period, golden_ticks));
@@ -39,9 +52,11 @@ std::string paper_run(const Program& program, std::int32_t feed, int taps, const
     note << r.cycles << " clocks (" << r.evaluated_cycles << " evaluated), " << r.fpga_accesses
          << " DPRAM accesses, " << r.host.underruns << " underruns, "
          << std::to_string(r.host_seconds).substr(0, 5) << " s"
-         << (r.host.stop != bdda::sc::HostStop::done ? "; " + verdict(r) : std::string());
+         << (fpga_failed(r) ? "; " + verdict(r) : std::string());
     return note_and_trace(note.str(), to_trace(r.samples));
   });
+  waves.commit();
+  return text;
 }
 
 PaperPath paper_path({"FPGA board (SystemC)",
@@ -74,12 +89,15 @@ void run_fpga_board_command(const MotionOptions& motion, double clock_mhz, const
                           std::to_string(DP_FEED_MAX) + ", the protocol's limit");
   const Trace golden = run_buffered_dda(job.program, job.feed, job.taps);
 
-  config.fst_file = fst;
   config.timer_period = sc_core::sc_time(std::round(job.dt_ms * 1e9), sc_core::SC_PS);
+  bdda::sc::timer_pulse(config);  // refuses a clock too slow for the timer's pulse, with the reason
+  bdda::rtl::FstOutput waves(fst);  // renamed onto --fst once complete
+  config.fst_file = waves.writer_path();
   const bdda::sc::MotionProgram program = motion_program(job.program, job.feed, job.taps);
   const sc_core::sc_time limit = time_limit(config.timer_period, golden.samples.size());
 
   const auto r = bdda::sc::run_fpga_board(config, program, limit);
+  waves.commit();
   Trace trace = to_trace(r.samples);
   const std::string divergence = first_divergence(golden, trace);
   write_trace_csv(motion.trace, trace);
@@ -94,10 +112,11 @@ void run_fpga_board_command(const MotionOptions& motion, double clock_mhz, const
     json["fpga_busy_stalls"] = r.fpga_busy_stalls;
     json["dpram_short_holds"] = r.short_holds;
     json["dpram_ordering_violations"] = r.ordering_violations;
+    json["lost_timer_interrupts"] = r.lost_timer_interrupts;
     write_json(motion.summary, json);
   }
   bool failed = false;
-  if (r.host.stop != bdda::sc::HostStop::done) {
+  if (fpga_failed(r)) {
     std::cerr << "bdda board --fpga: the FPGA did not finish: " << verdict(r) << "\n";
     failed = true;
   }

@@ -6,6 +6,7 @@
 #include "bdda/golden/analysis.h"
 #include "bdda/golden/methods.h"
 #include "bdda/golden/trace.h"
+#include "bdda/rtl/fst_output.h"
 #include "bdda/rtl/harness.h"
 #include "command.h"
 #include "motion_options.h"
@@ -32,8 +33,10 @@ void paper_waves(const bdda::Program& program, std::int32_t feed, int taps,
   bdda::rtl::Options options;
   options.feed = feed;
   options.taps = taps;
-  options.fst_path = path;
+  bdda::rtl::FstOutput fst(path);  // renamed onto path once complete
+  options.fst_path = fst.writer_path();
   bdda::rtl::run_program(program, options);
+  fst.commit();
 }
 bdda::cli::PaperPath paper_path({"RTL (Verilator)", paper_column, paper_waves, "fst",
                                  "open with `gtkwave FILE waves/rtl.gtkw`"});
@@ -60,9 +63,11 @@ bdda::cli::Command reg("rtl", [](CLI::App& app) {
     bdda::rtl::Options options;
     options.feed = job.feed;
     options.taps = job.taps;
-    options.fst_path = args->fst;
+    bdda::rtl::FstOutput fst(args->fst);  // renamed onto --fst once complete
+    options.fst_path = fst.writer_path();
     options.clocks_per_tick = args->clocks_per_tick;
     auto rtl = bdda::rtl::run_blocks(plan.start, plan.blocks, options);
+    fst.commit();
     const auto golden = bdda::run_buffered_dda(job.program, job.feed, job.taps);
     const std::string divergence = bdda::first_divergence(golden, rtl.trace);
     bdda::write_trace_csv(args->motion.trace, rtl.trace);

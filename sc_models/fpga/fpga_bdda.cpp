@@ -75,6 +75,9 @@ FpgaBdda::FpgaBdda(sc_module_name name, sc_time clock, bool skip_idle, const std
   }
   SC_HAS_PROCESS(FpgaBdda);
   SC_THREAD(run);
+  SC_METHOD(watch_timer);
+  sensitive << timer_irq;
+  dont_initialize();
 }
 
 FpgaBdda::~FpgaBdda() {
@@ -109,9 +112,22 @@ void FpgaBdda::edge() {
 
 void FpgaBdda::sample_inputs() {
   timer_in_ = timer_irq.read();
+  // The value sampled here is the one the next evaluated edges see (run(): the pins cannot
+  // change before them).
+  if (timer_in_) timer_seen_at_ = sc_core::sc_time_stamp();
   int_r_in_ = int_r.read();
   model_->top.timer_n = !timer_in_;
   model_->top.int_r_n = !int_r_in_;
+}
+
+// Times, not flags: the sampling thread and this method may run in either order within one
+// delta cycle of the same instant.
+void FpgaBdda::watch_timer() {
+  if (timer_irq.read()) {
+    timer_rose_at_ = sc_core::sc_time_stamp();
+  } else if (!(timer_seen_at_ >= timer_rose_at_)) {
+    ++lost_timer_pulses_;
+  }
 }
 
 // CE or SEM has just gone low at the edge cycles_: the access starts at that edge's time.

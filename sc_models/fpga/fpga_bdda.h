@@ -48,6 +48,9 @@ class FpgaBdda : public sc_core::sc_module {
   uint64_t evaluated_cycles() const { return evaluated_; }  // clocks the model was evaluated
   uint64_t accesses() const { return accesses_; }           // DPRAM bus cycles
   uint64_t busy_stalls() const { return busy_stalls_; }     // of them stretched by BUSY
+  // Pulses on timer_irq during which no evaluated clock edge saw the pin asserted: the design's
+  // synchroniser never saw them, so their ticks are lost.
+  uint64_t lost_timer_pulses() const { return lost_timer_pulses_; }
   // A digest of every bus cycle (start clock, address, direction, data): equal digests, equal
   // pin activity on the DPRAM port.
   uint64_t bus_digest() const { return bus_digest_; }
@@ -63,6 +66,7 @@ class FpgaBdda : public sc_core::sc_module {
   void bus_cycle();
   void sleep_while_idle();
   void sample_inputs();
+  void watch_timer();
   sc_core::sc_time edge_time(uint64_t n) const;  // time of rising edge n
 
   sc_core::sc_time clock_;
@@ -76,6 +80,10 @@ class FpgaBdda : public sc_core::sc_module {
   unsigned busy_left_ = 0;  // clocks the BUSY pin stays asserted
   bool timer_in_ = false;   // pin values the model was last given
   bool int_r_in_ = false;
+  // Last rise of timer_irq, and last time the model was given it asserted (lost_timer_pulses).
+  sc_core::sc_time timer_rose_at_;
+  sc_core::sc_time timer_seen_at_;
+  uint64_t lost_timer_pulses_ = 0;
 };
 
 }  // namespace bdda::sc

@@ -20,15 +20,28 @@
 
 namespace bdda::sc {
 
+inline constexpr unsigned kFpgaTimerPulseClocks = 4;     // default pulse, in FPGA clock periods
+inline constexpr unsigned kFpgaTimerPulseMinClocks = 2;  // shortest pulse the board accepts
+
 struct FpgaBoardConfig {
-  sc_core::sc_time fpga_clock{20, sc_core::SC_NS};    // 50 MHz
-  sc_core::sc_time timer_period{2, sc_core::SC_MS};   // the paper's sampling period
-  sc_core::sc_time timer_pulse{100, sc_core::SC_NS};  // 5 FPGA clocks
+  sc_core::sc_time fpga_clock{20, sc_core::SC_NS};   // 50 MHz
+  sc_core::sc_time timer_period{2, sc_core::SC_MS};  // the paper's sampling period
+  // The timer's pulse on timer_n. Zero (default): 4 FPGA clock periods (80 ns at 50 MHz), as on
+  // the DSP board (board_config.h): bdda_board_top samples the pin on the clock through a
+  // synchroniser, and a fixed 100 ns pulse falls between two edges of a clock slower than
+  // 10 MHz (issue 18: --fpga 2 and 5 MHz stalled). A pulse shorter than 2 clock periods is
+  // refused.
+  sc_core::sc_time timer_pulse;
   sc_core::sc_time dpram_access{25, sc_core::SC_NS};  // IDT7024S25 / L25
   HostConfig host;
   bool skip_idle = true;  // skip the FPGA's idle clocks (false: evaluate every one)
   std::string fst_file;   // FST waves of the FPGA (empty: none)
 };
+
+// The pulse the timer drives: config.timer_pulse, or kFpgaTimerPulseClocks FPGA clock periods.
+// Throws ValidationError when it is shorter than kFpgaTimerPulseMinClocks periods or not shorter
+// than the timer period.
+sc_core::sc_time timer_pulse(const FpgaBoardConfig& config);
 
 class FpgaBoard : public sc_core::sc_module {
  public:
@@ -54,6 +67,7 @@ struct FpgaBoardRun {
   uint64_t short_holds = 0;       // right-port accesses shorter than the chip's access time (0)
   uint64_t ordering_violations = 0;
   uint64_t timer_ticks = 0;
+  uint64_t lost_timer_interrupts = 0;  // timer pulses no FPGA clock edge saw (FpgaBdda)
   double simulated_seconds = 0;
   double host_seconds = 0;  // wall-clock time of the simulation
 };

@@ -195,11 +195,33 @@ bdda_expect(board_vcd_full_disk EXIT 1 ERR "/dev/full: error: cannot write: No s
 bdda_expect(stdout_full_disk EXIT 1 STDOUT /dev/full
             ERR "<standard output>: error: cannot write"
             COMMAND --version)
+# FST waves (Verilator's writer) and gnuplot's PNGs go through OutputFile too. A PNG named by a
+# symbolic link to /dev/full: bdda writes through the link, and the full disk is an error.
+bdda_expect(rtl_fst_full_disk EXIT 1 ERR "/dev/full: error: cannot write: No space left"
+            COMMAND rtl ${examples}/mixed.nc --trace @W@/t.csv --fst /dev/full)
+bdda_expect(board_fpga_fst_full_disk EXIT 1 ERR "/dev/full: error: cannot write: No space left"
+            COMMAND board --fpga ${examples}/mixed.nc --trace @W@/t.csv --fst /dev/full)
+bdda_expect(budget_png_full_disk RAW EXIT 1
+            ERR "timeline.png: error: cannot write: No space left on device"
+            COMMAND bash -c "mkdir -p \"$1\" && ln -s /dev/full \"$1/timeline.png\" && exec \"$0\" budget --case paper --no-measure --out \"$1\""
+                    @B@ @W@/b)
+# A write that fails half-way (file size limit, EFBIG): the FST and PNG writers do not report it,
+# bdda finds the cut file, fails, and leaves neither it nor the temporary.
+bdda_expect(rtl_fst_write_fails_midway RAW EXIT 1 CLEAN ABSENT @W@/w.fst
+            ERR "w.fst: error: the FST writer left an incomplete file"
+            COMMAND bash -c "trap '' XFSZ && ulimit -f 64 && exec \"$0\" rtl \"$1\" --trace /dev/null --fst \"$2\""
+                    @B@ ${examples}/mixed.nc @W@/w.fst)
 # Outputs appear complete or not at all, and no temporary is left in their folder.
 bdda_expect(golden_outputs_complete CLEAN EXISTS @W@/t.csv @W@/s.json COMMAND golden ${examples}/mixed.nc --trace @W@/t.csv
             --summary @W@/s.json)
 bdda_expect(board_vcd_complete CLEAN EXISTS @W@/w.vcd COMMAND board ${examples}/mixed.nc --trace @W@/t.csv
             --vcd @W@/w.vcd)
+bdda_expect(rtl_fst_complete CLEAN EXISTS @W@/w.fst COMMAND rtl ${examples}/mixed.nc --trace @W@/t.csv
+            --fst @W@/w.fst)
+bdda_expect(board_fpga_fst_complete CLEAN EXISTS @W@/w.fst
+            COMMAND board --fpga ${examples}/mixed.nc --trace @W@/t.csv --fst @W@/w.fst)
+bdda_expect(budget_png_complete CLEAN EXISTS @W@/occupancy.png @W@/timeline.png
+            COMMAND budget --case paper --no-measure --out @W@)
 
 # Blow-ups refused up front with the size they would need.
 bdda_expect(golden_du_1e9 EXIT 1 TIMEOUT 20 ABSENT @W@/t.csv

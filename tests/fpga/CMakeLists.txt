@@ -2,7 +2,7 @@
 # with the golden model. One SystemC elaboration per process (gtest_discover_tests runs each
 # case alone; the sc_main runner of tests/sc forks when run by hand).
 add_executable(fpga_board_tests board_test.cpp errors_test.cpp feed_override_test.cpp
-                                random_program_test.cpp)
+                                random_program_test.cpp timer_pulse_test.cpp)
 # bdda_sc_board: the DSP board, which the feed-override test runs next to the FPGA board.
 target_link_libraries(fpga_board_tests PRIVATE bdda_sc_gtest_main bdda_sc_fpga bdda_sc_board
                                                bdda_golden bdda_warnings fmt::fmt)
@@ -57,3 +57,27 @@ target_link_libraries(fpga_gate_tests PRIVATE bdda_sc_gtest_main bdda_board_gate
                       bdda_warnings)
 gtest_discover_tests(fpga_gate_tests PROPERTIES LABELS "fpga;gate"
                      ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1 DISCOVERY_TIMEOUT 60)
+
+# Slow FPGA clocks (issue 18: at --clock-mhz 2 and 5 the fixed 100 ns timer pulse fell between
+# two clock edges and the board stalled). The pulse is 4 clock periods (docs/fpga.md): exit 0
+# (match, no lost interrupt), the contract's trace (sha256, contract §4), no interrupt lost.
+foreach(mhz 2 5)
+  set(fpga_out ${CMAKE_CURRENT_BINARY_DIR}/clock_${mhz})
+  bdda_check(NAME fpga.board_paper_clock_${mhz} LABELS fpga SETUP fpga_clock_${mhz}
+             COMMAND bdda board --fpga --case paper --clock-mhz ${mhz} --trace ${fpga_out}.csv
+                     --summary ${fpga_out}.json
+             CREATES ${fpga_out}.csv ${fpga_out}.json)
+  bdda_sha256_check(NAME fpga.board_paper_clock_${mhz}_sha256 FILE ${fpga_out}.csv
+                    EXPECTED 0b6302edd0577f262466a53f39fc89e1e73810df547aa676ca61287ce03ff2c8
+                    REQUIRES fpga_clock_${mhz} LABELS fpga)
+  add_test(NAME fpga.board_paper_clock_${mhz}_summary
+           COMMAND ${CMAKE_COMMAND} -DFILE=${fpga_out}.json
+                   "-DCHECKS=lost_timer_interrupts==0;underruns==0;ticks==3176;clock_mhz==${mhz}"
+                   -P ${PROJECT_SOURCE_DIR}/tests/cli/check_json.cmake)
+  set_tests_properties(fpga.board_paper_clock_${mhz}_summary PROPERTIES
+                       FIXTURES_REQUIRED fpga_clock_${mhz} LABELS fpga)
+endforeach()
+# A clock so slow that 4 periods are not shorter than the 2 ms timer period: refused up front.
+bdda_check(NAME fpga.board_clock_too_slow LABELS fpga EXIT 1
+           COMMAND bdda board --fpga --case paper --clock-mhz 0.001 --trace ${CMAKE_CURRENT_BINARY_DIR}/slow.csv
+           OUTPUT "the timer pulse .4 ms. is not shorter than the timer period .2 ms.: at 4 FPGA clock periods the clock is too slow")

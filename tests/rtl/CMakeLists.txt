@@ -1,6 +1,7 @@
 file(GLOB rtl_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(rtl_tests ${rtl_tests})
-target_link_libraries(rtl_tests PRIVATE bdda_rtl bdda_golden bdda_warnings GTest::gtest_main fmt::fmt)
+target_link_libraries(rtl_tests PRIVATE bdda_rtl bdda_golden bdda_io bdda_warnings GTest::gtest_main
+                                        fmt::fmt)
 target_compile_definitions(rtl_tests PRIVATE BDDA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(rtl_tests PROPERTIES LABELS rtl)
 

@@ -23,7 +23,13 @@ struct Plot {
 };
 
 // Writes PLOT.gp into dir and runs gnuplot on it. Returns false (with the reason in *why) when
-// gnuplot is missing or fails; the report then says so instead of showing the picture.
+// gnuplot is missing or fails; the report then says so instead of showing the picture. The PNG
+// is written through bdda::io::OutputFile (a temporary beside it, renamed when complete): a
+// script or PNG that cannot be written completely (full disk, cut file) throws io::OutputError,
+// and the command exits non-zero.
 bool render(const std::string& dir, const Plot& plot, std::string* why);
+
+// The file is a whole PNG: the PNG signature first and the IEND chunk last.
+bool png_complete(const std::string& path);
 
 }  // namespace bdda::report
