@@ -3,6 +3,7 @@
 // as lost. Pulses are placed by hand against a 50 MHz clock (edges every 20 ns) on an FPGA that
 // has no program: after reset it is idle and sleeps on its pins (fpga_bdda.h).
 #include <gtest/gtest.h>
+#include <tlm_utils/simple_initiator_socket.h>
 
 #include <utility>
 #include <vector>
@@ -48,10 +49,12 @@ class PulseBench : public sc_module {
  public:
   Idt7024 dpram;
   FpgaBdda fpga;
+  tlm_utils::simple_initiator_socket<PulseBench> host{"host"};  // the left port: no host here
   std::vector<std::pair<sc_time, sc_time>> pulses;
 
   explicit PulseBench(sc_module_name name)
       : sc_module(name), dpram("dpram", sc_time(25, SC_NS)), fpga("fpga", sc_time(20, SC_NS)) {
+    host.bind(dpram.left);
     fpga.socket.bind(dpram.right);
     fpga.int_r(dpram.int_r);
     fpga.timer_irq(pin_);
