@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "bdda/sharc/assembler.h"
+#include "board/asan_main_stack.h"
 #include "board/board.h"
 #include "board/vcd_trace.h"
 #include "dpram_protocol.h"
@@ -35,6 +36,7 @@ BoardRun run_board(const BoardConfig& config, const MotionProgram& program,
 
   const auto t0 = std::chrono::steady_clock::now();
   sc_core::sc_start(limit);
+  asan_back_on_main_stack();
   const auto t1 = std::chrono::steady_clock::now();
   vcd.close();
 

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "bdda/error.h"
+#include "board/asan_main_stack.h"
 
 namespace bdda::sc {
 
@@ -49,6 +50,7 @@ FpgaBoardRun run_fpga_board(const FpgaBoardConfig& config, const MotionProgram& 
   FpgaBoard board("fpga_board", config, program);
   const auto t0 = std::chrono::steady_clock::now();
   sc_start(limit);
+  asan_back_on_main_stack();
   const auto t1 = std::chrono::steady_clock::now();
 
   FpgaBoardRun r;
