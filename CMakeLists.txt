@@ -75,6 +75,18 @@ if(BDDA_SANITIZE AND TARGET bdda_rtl_model)
   set_source_files_properties(${VERILATOR_ROOT}/include/verilated_fst_c.cpp
                               TARGET_DIRECTORY bdda_rtl_model
                               PROPERTIES COMPILE_OPTIONS -fno-sanitize=alignment)
+  # The same on purpose in Verilator's trace buffer: the generated *__Trace__*.cpp files load
+  # 64-bit signal values (QData) from the uint32_t change buffer at 4-byte offsets
+  # (verilated_trace.h, chgQData); and fstapi.c's variable-length encoding of signed time and
+  # value deltas shifts negative numbers left (fstapi.c:1663, fstWriterFlushContextPrivate2),
+  # well defined on gcc (two's complement) and in C++20. Verilated and Verilator code only: these
+  # two checks (alignment, shift-base) are off for the model libraries, which hold nothing of
+  # ours (testbench/CMakeLists.txt).
+  foreach(model bdda_rtl_model bdda_rtl_cov_model)
+    if(TARGET ${model})
+      target_compile_options(${model} PRIVATE -fno-sanitize=alignment,shift-base)
+    endif()
+  endforeach()
 endif()
 add_subdirectory(apps)
 add_subdirectory(tests)
