@@ -282,6 +282,12 @@ bdda_expect(board_underruns_named EXIT 1
             ERR "bdda board: error: the board differs from the golden model: tick .* [1-9][0-9]* underrun.s.: the ring buffer ran empty"
             COMMAND board ${examples}/mixed.nc --feed-mm-min 30000 --firmware ${data}/no_ring_check.asm
             --trace @W@/t.csv)
+# The FPGA board fails the same way, in one "error:" line (finish_board_command): at 0.5 MHz
+# its DDA cannot keep the ring ahead of F = 933 BLU/tick, so the ring runs empty.
+bdda_expect(board_fpga_underruns_named EXIT 1
+            ERR "^bdda board --fpga: error: the board differs from the golden model: tick .* [1-9][0-9]* underrun.s.: the ring buffer ran empty"
+            COMMAND board ${examples}/mixed.nc --fpga --clock-mhz 0.5 --feed-mm-min 28000
+            --trace @W@/t.csv)
 
 # SIGINT/SIGTERM: partial outputs and child processes go with the run.
 add_test(NAME cli.signal_cleanup
