@@ -117,20 +117,19 @@ bdda::cli::Command reg("board", [](CLI::App& app) {
                            ? firmware_image(args->firmware)
                            : firmware_image("", {{"BDDA_ISR_FLAG", "1"}});
     std::optional<bdda::io::OutputFile> vcd;
-    const std::string flags_vcd = args->flags_csv + ".vcd.tmp";
     if (!args->vcd.empty()) {
       vcd.emplace(args->vcd);
-      board.config.vcd_file = vcd->temp_path();  // renamed onto --vcd once complete
     } else if (!args->flags_csv.empty()) {
-      board.config.vcd_file = flags_vcd;
+      // The flags come from a VCD that is not asked for: a temporary in the temp folder that
+      // is never committed (removed on return, and on SIGINT/SIGTERM like every temporary).
+      vcd.emplace((std::filesystem::temp_directory_path() / "bdda_flags.vcd").string());
     }
+    if (vcd) board.config.vcd_file = vcd->temp_path();  // renamed onto --vcd once complete
     const auto r = bdda::sc::run_board(board.config, board.program, image, board.limit);
-    if (!args->flags_csv.empty()) {
+    if (!args->flags_csv.empty())
       bdda::cli::vcd_flags_to_sigrok_csv(board.config.vcd_file, args->flags_csv,
                                          args->clock_mhz * 1e6);
-      if (!vcd) std::filesystem::remove(flags_vcd);
-    }
-    if (vcd) vcd->commit_external();
+    if (!args->vcd.empty()) vcd->commit_external();
     nlohmann::json extra;
     extra["cycles"] = r.cycles;
     extra["instructions"] = r.instructions;
