@@ -208,17 +208,25 @@ std::string bad_gcode(Random& r, Case& c) {
   }
 }
 
+// One straight G01 move along `axis` long enough for at least 20..60 ticks of motion (the
+// number drawn is returned): the program of the cases that act during motion (feed override,
+// abort, a command that does not fit). Draws taps and feed (at most 16 taps) first.
+std::int64_t straight_move_case(Random& r, Case& c, int axis) {
+  draw_taps_and_feed(r, c, 4);
+  const auto ticks = r.uniform(20, 60);
+  Point p = random_start(r);
+  c.gcode = header(p);
+  p[static_cast<std::size_t>(axis)] += static_cast<std::int32_t>(c.feed * ticks);
+  c.gcode += g01(p) + "M30\n";
+  return ticks;
+}
+
 // A host that sends a command word that does not fit (docs/dpram-protocol.md "When the DSP
 // acts"): before cycle start only DP_CMD_START (1) and DP_CMD_ABORT (3) fit, during motion only
 // DP_CMD_FEED (2) and DP_CMD_ABORT; anything else, or an unknown word, is DP_E_COMMAND.
 void bad_command_case(Random& r, Case& c) {
   c.kind = "bad_command";
-  draw_taps_and_feed(r, c, 4);
-  const auto ticks = r.uniform(20, 60);
-  Point p = random_start(r);
-  c.gcode = header(p);
-  p[1] += static_cast<std::int32_t>(c.feed * ticks);  // at least `ticks` ticks of motion
-  c.gcode += g01(p) + "M30\n";
+  const auto ticks = straight_move_case(r, c, 1);
   const std::int32_t unknown = static_cast<std::int32_t>(r.uniform(4, 0xFFFF));
   if (r.chance(0.3)) {
     c.start_command = r.chance(0.5) ? 2 : unknown;  // instead of DP_CMD_START: no motion
@@ -281,12 +289,7 @@ Case generate_case(std::uint64_t seed, std::uint64_t k) {
     starve_case(r, c);
   } else if (pick < 30) {
     c.kind = "feed_override";
-    draw_taps_and_feed(r, c, 4);
-    const auto ticks = r.uniform(20, 60);
-    Point p = random_start(r);
-    c.gcode = header(p);
-    p[1] += static_cast<std::int32_t>(c.feed * ticks);
-    c.gcode += g01(p) + "M30\n";
+    const auto ticks = straight_move_case(r, c, 1);
     c.feed_override_after_us = c.dt_ms * 1000 * static_cast<double>(r.uniform(3, ticks / 2));
     c.feed_override = std::max(1, c.feed / 2);
   } else if (pick < 32) {
@@ -350,12 +353,7 @@ Case generate_case(std::uint64_t seed, std::uint64_t k) {
     c.gcode = bad_gcode(r, c);
   } else if (pick < 90) {
     c.kind = "abort";
-    draw_taps_and_feed(r, c, 4);
-    const auto ticks = r.uniform(20, 60);
-    Point p = random_start(r);
-    c.gcode = header(p);
-    p[0] += static_cast<std::int32_t>(c.feed * ticks);  // at least `ticks` ticks of motion
-    c.gcode += g01(p) + "M30\n";
+    const auto ticks = straight_move_case(r, c, 0);
     c.abort_after_us = c.dt_ms * 1000 * static_cast<double>(r.uniform(3, ticks / 2));
   } else if (pick < 95) {
     c.kind = "stream";
