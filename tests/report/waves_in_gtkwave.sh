@@ -10,7 +10,7 @@
 #    --values NAME REGEX: every value shown matches REGEX (e.g. MAIN|ISR|IDLE|HALTED);
 #    --at-marker NAME VALUE: the value at the save file's marker (the values column GTKWave
 #    shows on opening) is VALUE (e.g. rst 0: the column shows no value from before reset);
-# 2. a screenshot (ImageMagick import) of the window once GTKWave has drawn it, into SHOT; a
+# 2. a screenshot of the window once GTKWave has drawn it (scripts/gtkwave-shot), into SHOT; a
 #    uniform picture (standard deviation below 5 % of full scale) fails.
 set -u
 waves=$1 save=$2 work=$3 shot=$4
@@ -96,25 +96,8 @@ for i in "${!marker_names[@]}"; do
   [ "$got" = "$want" ] || fail "$name is '$got' at the marker ($marker), expected '$want'"
 done
 
-# The screenshot: GTKWave drawn on the display (polled: a loaded machine may take a while).
-gtkwave "$waves" "$save" > view.log 2>&1 &
-pid=$!
-sd=0 drawn=0
-for _ in $(seq 90); do
-  sleep 2
-  kill -0 $pid 2>/dev/null || fail "gtkwave exited early (view.log): $(tail -5 view.log)"
-  import -window root "$shot" 2>/dev/null || continue
-  sd=$(identify -format '%[fx:standard_deviation]' "$shot")
-  echo "poll: standard deviation $sd"
-  # Drawn when two screenshots in a row are far from uniform (the first may be half drawn).
-  if awk -v sd="$sd" 'BEGIN { exit !(sd > 0.05) }'; then
-    drawn=$((drawn + 1))
-    [ $drawn -ge 2 ] && break
-  else
-    drawn=0
-  fi
-done
-kill $pid 2>/dev/null
-wait $pid 2>/dev/null
-awk -v sd="$sd" 'BEGIN { exit !(sd > 0.05) }' || fail "the screenshot $shot is uniform (sd $sd)"
+# The screenshot: GTKWave drawn on the display, taken the way `bdda paper` takes its own
+# (scripts/gtkwave-shot polls until the picture is far from uniform, and fails if it stays so).
+sd=$("$(dirname "$0")/../../scripts/gtkwave-shot" "$waves" "$save" "$PWD" "$shot") ||
+  fail "no screenshot of $waves with $save"
 echo "screenshot: $shot (standard deviation $sd)"
