@@ -9,7 +9,15 @@ find_package(verilator REQUIRED)
 # tick_in), the ring and the taps of firmware/bdda_limits.h.
 set(BDDA_RTL_VDIR ${CMAKE_CURRENT_BINARY_DIR}/verilated)
 add_library(bdda_rtl_model STATIC)
-verilate(bdda_rtl_model TRACE_FST
+# With profile-guided optimization (pgo.cmake) the core's two models are verilated onto the
+# training library, which owns their generated sources; bdda_rtl_model compiles the same files.
+include(${CMAKE_CURRENT_SOURCE_DIR}/pgo.cmake)
+set(core_model_target bdda_rtl_model)
+if(BDDA_RTL_PGO_ON)
+  add_library(bdda_rtl_model_train STATIC)
+  set(core_model_target bdda_rtl_model_train)
+endif()
+verilate(${core_model_target} TRACE_FST
   PREFIX Vbdda_top
   TOP_MODULE bdda_top
   DIRECTORY ${BDDA_RTL_VDIR}
@@ -20,7 +28,7 @@ verilate(bdda_rtl_model TRACE_FST
                  ${BDDA_CORE_PARAMETERS})
 # The same core for speed (bdda::rtl::Model::fast, bench_rtl): no tracing, no assertions, X as 0.
 set(BDDA_RTL_FAST_VDIR ${CMAKE_CURRENT_BINARY_DIR}/verilated_fast)
-verilate(bdda_rtl_model
+verilate(${core_model_target}
   PREFIX Vbdda_top_fast
   TOP_MODULE bdda_top
   DIRECTORY ${BDDA_RTL_FAST_VDIR}
@@ -62,9 +70,15 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT BDDA_SANITIZE)
   check_ipo_supported(RESULT bdda_ipo_supported OUTPUT bdda_ipo_output LANGUAGES CXX)
   if(bdda_ipo_supported)
     set_property(TARGET bdda_rtl_model bdda_rtl PROPERTY INTERPROCEDURAL_OPTIMIZATION TRUE)
+    set(BDDA_RTL_IPO TRUE)
   else()
     message(STATUS "bdda: no link-time optimization of the RTL models: ${bdda_ipo_output}")
   endif()
+endif()
+
+if(BDDA_RTL_PGO_ON)
+  bdda_rtl_pgo(TRAIN_MODEL bdda_rtl_model_train MODEL bdda_rtl_model
+               PROGRAM ${PROJECT_SOURCE_DIR}/examples/mixed.nc)
 endif()
 
 # The coverage build of the same model (line and toggle coverage, `verilator_coverage`) and a
