@@ -236,6 +236,7 @@ class Core {
   void write_ureg(uint8_t code, uint64_t v);
   uint64_t mem_read(uint32_t address, bool pm, bool wide48, uint8_t ureg_code);
   void mem_write(uint32_t address, bool pm, uint64_t v, uint8_t ureg_code);
+  uint64_t dreg_transfer(uint32_t address, bool pm, bool write, int dreg);
   uint32_t dag_address(int dag_reg, int32_t modify, bool pre, bool update);
   uint32_t post_modify(int ireg, int32_t modify);
   int32_t m_value(int mreg) const;

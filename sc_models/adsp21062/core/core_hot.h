@@ -106,6 +106,18 @@ inline void Core::mem_write(uint32_t address, bool pm, uint64_t v, uint8_t code)
   fail("data write to unmapped address " + hex(address, 8), address);
 }
 
+// The memory transfer of a data register in Types 1, 6 and 10: a write stores R[dreg] before
+// the compute; a read returns the value, which the caller loads with load_dreg() after the
+// compute (sharc.md §3.6).
+[[gnu::always_inline]] inline uint64_t Core::dreg_transfer(uint32_t address, bool pm, bool write,
+                                                           int dreg) {
+  if (write) {
+    mem_write(address, pm, s_.r[dreg], uint8_t(dreg));
+    return 0;
+  }
+  return mem_read(address, pm, false, uint8_t(dreg));
+}
+
 inline int32_t Core::m_value(int mreg) const {
   return int32_t(s_.dag.m[mreg]);
 }

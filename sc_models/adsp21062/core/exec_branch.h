@@ -60,13 +60,8 @@ namespace bdda::sharc::iss {
   charge_untaken();
   note_dag_use(d.dm_i, d.dm_m);
   const uint32_t a = dag_address(d.dm_i, m_value(d.dm_m), false, true);
-  uint64_t v = 0;
   begin_data();
-  if (d.dm_write) {
-    mem_write(a, false, s_.r[d.dm_dreg], d.dm_dreg);
-  } else {
-    v = mem_read(a, false, false, d.dm_dreg);
-  }
+  const uint64_t v = dreg_transfer(a, false, d.dm_write, d.dm_dreg);
   run_compute(cc);
   if (!d.dm_write) load_dreg(d.dm_dreg, v);
   end_data(pc);

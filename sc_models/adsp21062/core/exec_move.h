@@ -19,17 +19,8 @@ namespace bdda::sharc::iss {
   note_dag_use(pi, pmr);
   const uint32_t da = dag_address(di, m_value(dmr), false, true);
   const uint32_t pa = dag_address(pi, m_value(pmr), false, true);
-  uint64_t dv = 0, pv = 0;
-  if (d.dm_write) {
-    mem_write(da, false, s_.r[d.dm_dreg], d.dm_dreg);
-  } else {
-    dv = mem_read(da, false, false, d.dm_dreg);
-  }
-  if (d.pm_write) {
-    mem_write(pa, true, s_.r[d.pm_dreg], d.pm_dreg);
-  } else {
-    pv = mem_read(pa, true, false, d.pm_dreg);
-  }
+  const uint64_t dv = dreg_transfer(da, false, d.dm_write, d.dm_dreg);
+  const uint64_t pv = dreg_transfer(pa, true, d.pm_write, d.pm_dreg);
   run_compute(cc);
   if (!d.dm_write) load_dreg(d.dm_dreg, dv);
   if (!d.pm_write) load_dreg(d.pm_dreg, pv);
@@ -95,13 +86,8 @@ namespace bdda::sharc::iss {
   const int ir = pm ? 8 + d.i : d.i, mr = pm ? 8 + d.m : d.m;
   note_dag_use(ir, mr);
   const uint32_t a = dag_address(ir, m_value(mr), false, true);
-  uint64_t v = 0;
   begin_data();
-  if (d.d) {
-    mem_write(a, pm, s_.r[d.dreg], d.dreg);
-  } else {
-    v = mem_read(a, pm, false, d.dreg);
-  }
+  const uint64_t v = dreg_transfer(a, pm, d.d, d.dreg);
   execute_immediate_shift(s_, d.shiftop, uint32_t(d.imm) & 0xFFF, d.rn, d.rx);
   compute_ran_ = true;
   if (!d.d) load_dreg(d.dreg, v);
