@@ -212,11 +212,14 @@ Result simulate(const Point& start, const std::vector<Point>& blocks, const Opti
   std::uniform_int_distribution<int> percent(1, 100);
   Result result;
   result.clocks_per_tick = period;
+  result.block_clocks.reserve(blocks.size() + 1);
   std::size_t next = 0;  // beat 0 is P0, beat i is blocks[i - 1]
   const std::size_t beats = blocks.size() + 1;
   std::size_t offered = beats + 1;  // the beat the block inputs hold (none yet)
   // Watchdog: something must move (a block taken, an entry written, a sample out) at least once
-  // every few ticks.
+  // every few ticks. Tested at the top of every pass, so that it counts skipped clocks too: a
+  // skip that never ends (say, one over the tick's clock) throws here after about `patience`
+  // clocks instead of hanging.
   const std::uint64_t patience = 16ull * period + 100000;
   std::uint64_t last_progress = 0;
   std::uint32_t last_written = 0;
@@ -224,6 +227,12 @@ Result simulate(const Point& start, const std::vector<Point>& blocks, const Opti
 
   for (;;) {
     const std::uint64_t now = bench.cycles() - cycle0;
+    if (now - last_progress > patience)
+      throw std::runtime_error(fmt::format(
+          "rtl: no progress for {} clocks at clock {} (status 0x{:02x}, {} entries written, "
+          "{} blocks of {} sent, {} samples)",
+          patience, now, top.status, top.entries_written, next > 0 ? next - 1 : 0, blocks.size(),
+          result.trace.samples.size()));
     top.cycle_start = now == 0;
     top.tick_in = ++phase == period;
     if (phase == period) phase = 0;
@@ -251,6 +260,7 @@ Result simulate(const Point& start, const std::vector<Point>& blocks, const Opti
       result.trace.samples.push_back({static_cast<std::int64_t>(top.out_t),
                                       {as_int(top.out_x), as_int(top.out_y), as_int(top.out_z)},
                                       static_cast<std::int32_t>(top.out_v)});
+      result.sample_clocks.push_back(now);
     }
     const bool done = (top.status & 2u) != 0 && !top.out_valid;
     if (done) break;
@@ -267,17 +277,14 @@ Result simulate(const Point& start, const std::vector<Point>& blocks, const Opti
       bench.rise_only();
     else
       bench.rise();
-    if (block_taken) ++next;
+    if (block_taken) {
+      ++next;
+      result.block_clocks.push_back(now);
+    }
     if (block_taken || sample_taken || top.entries_written != last_written) {
       last_written = top.entries_written;
       last_progress = now;
     }
-    if (now - last_progress > patience)
-      throw std::runtime_error(fmt::format(
-          "rtl: no progress for {} clocks at clock {} (status 0x{:02x}, {} entries written, "
-          "{} blocks of {} sent, {} samples)",
-          patience, now, top.status, top.entries_written, next > 0 ? next - 1 : 0, blocks.size(),
-          result.trace.samples.size()));
   }
   result.clock_cycles = bench.cycles() - cycle0;
   result.evaluated_cycles = bench.evaluated() - evaluated0;

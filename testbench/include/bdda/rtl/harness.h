@@ -65,6 +65,11 @@ struct Result {
   std::uint64_t model_evals = 0;       // calls of the model's eval() for them
   std::uint32_t clocks_per_tick = 0;
   std::uint32_t status = 0;  // rtl status word (bdda_top.v)
+  // The clock (counted as clock_cycles, 0 = the cycle_start clock) of each handshake: beat i of
+  // the block stream (P0 first, then each block) taken, sample i taken. Skipping idle clocks
+  // must leave both unchanged (tests/rtl/skip_idle_test.cpp).
+  std::vector<std::uint64_t> block_clocks;
+  std::vector<std::uint64_t> sample_clocks;
 };
 
 // Sends P0 = start, then the blocks (absolute end points, as the host sends them, no splitting),
