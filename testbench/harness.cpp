@@ -265,7 +265,8 @@ Result simulate(const Point& start, const std::vector<Point>& blocks, const Opti
     const bool done = (top.status & 2u) != 0 && !top.out_valid;
     if (done) break;
     // `idle` holds unless tick_in, cycle_start or a block handshake comes at the edge: none
-    // does here (phase != 0, now != 0, !block_taken).
+    // does here (phase != 0, now != 0, !block_taken). now != 0 is implied today (P0 is taken
+    // at clock 0, tests/rtl/skip_idle_test.cpp), kept for a harness that offers P0 later.
     if (skip_idle && top.idle && now != 0 && phase != 0 && !block_taken) {
       // Clocks phase .. period - 1 change nothing (the block on offer stays offered, no tick
       // comes): count them and go on with the tick's clock.

@@ -50,8 +50,14 @@ bdda::rtl::Result expect_skipping_invisible(const Point& start, const std::vecto
   EXPECT_EQ(skipping.tick_overruns, every.tick_overruns);
   EXPECT_EQ(skipping.stream_overflows, every.stream_overflows);
   EXPECT_EQ(skipping.status, every.status);
-  // One handshake per beat (P0 and each block) and per sample.
+  // One handshake per beat (P0 and each block) and per sample. P0 is on offer from clock 0 and
+  // the segment processor waits for it after reset (blk_ready in S_START, bdda_segment.v), so
+  // it is taken at clock 0; which is why the harness's skip test `!block_taken` already keeps
+  // clock 0 (the cycle_start clock) from being skipped.
   EXPECT_EQ(every.block_clocks.size(), blocks.size() + 1);
+  if (!every.block_clocks.empty()) {
+    EXPECT_EQ(every.block_clocks.front(), 0u);
+  }
   EXPECT_EQ(every.sample_clocks.size(), every.trace.samples.size());
   return skipping;
 }
@@ -76,13 +82,19 @@ TEST(RtlSkipIdle, LongBlocks) {
 }
 
 TEST(RtlSkipIdle, ShortBlocksWithAFullRing) {
-  // 4000 blocks of l = 5 (3-4-0 steps) at F = 20 and 2000 clocks per tick: MAIN (about 40 clocks
-  // a block) fills the ring in about 64 000 clocks, then refills the 20 entries a tick frees
-  // in 4 blocks and stops on a full ring. Each time the DDA ends a segment on a full ring it
-  // takes the next one and the segment processor takes the next block at a clock where nothing
-  // else moves: an idle clock with a block handshake, which a skip must not jump over.
+  // 4000 blocks of 1 to 5 entries at F = 20 and 2000 clocks per tick: MAIN (about 40 clocks a
+  // block) fills the ring, then refills the 20 entries a tick frees in a few blocks and stops on
+  // a full ring. When the DDA ends a segment just as the ring is full, it takes the next one and
+  // the segment processor takes the next block at a clock where nothing else moves: an idle
+  // clock with a block handshake, which a skip must not jump over. (Blocks of 5 entries each
+  // never end on a full ring at F = 20: every v is a multiple of 5, 8191 is not.)
   std::vector<Point> blocks;
-  for (int i = 1; i <= 4000; ++i) blocks.push_back({3 * i, 4 * i, 0});
+  Point p = {0, 0, 0};
+  for (int i = 1; i <= 4000; ++i) {
+    p[0] += 1 + i % 4;
+    p[1] += i % 3;
+    blocks.push_back(p);
+  }
   bdda::rtl::Options options;
   options.feed = 20;
   options.taps = 4;
@@ -91,11 +103,13 @@ TEST(RtlSkipIdle, ShortBlocksWithAFullRing) {
   EXPECT_EQ(bdda::first_divergence(golden({0, 0, 0}, blocks, 20, 4), r.trace), "");
 }
 
-TEST(RtlSkipIdle, SingleStepBlocks) {
-  // Blocks of one entry each at F = 3: MAIN is far slower than its DDA, the ring fills after
-  // 8191 blocks and then takes 3 blocks a tick.
-  std::vector<Point> blocks;
-  for (int i = 1; i <= 9000; ++i) blocks.push_back({i, (i / 2), (i / 3)});
+TEST(RtlSkipIdle, SingleStepBlocksOnAFullRing) {
+  // One long block fills the ring (8100 entries in about as many clocks, while the ISR takes
+  // F = 3 a tick), then 3000 blocks of one entry each (steps (1, 0, 0) and (1, 1, 0):
+  // round(sqrt(s)) = 1): MAIN (about 40 clocks a block) tops the ring up and then takes 3
+  // blocks a tick, each on a full ring (see ShortBlocksWithAFullRing).
+  std::vector<Point> blocks = {{8100, 0, 0}};
+  for (int i = 1; i <= 3000; ++i) blocks.push_back({8100 + i, i / 2, 0});
   bdda::rtl::Options options;
   options.feed = 3;
   options.taps = 2;
