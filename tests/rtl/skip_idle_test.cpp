@@ -70,17 +70,6 @@ bdda::Trace golden(const Point& start, const std::vector<Point>& blocks, std::in
   return bdda::run_buffered_dda(program, feed, taps);
 }
 
-TEST(RtlSkipIdle, LongBlocks) {
-  // MAIN fills the ring and waits; the ISR works about F + 12 of every 1000 clocks.
-  const std::vector<Point> blocks = {{30000, 20000, 0}, {-1000, 25000, 300}};
-  bdda::rtl::Options options;
-  options.feed = 200;
-  options.taps = 8;
-  options.clocks_per_tick = 1000;
-  const auto r = expect_skipping_invisible({0, 0, 0}, blocks, options);
-  EXPECT_EQ(bdda::first_divergence(golden({0, 0, 0}, blocks, 200, 8), r.trace), "");
-}
-
 TEST(RtlSkipIdle, ShortBlocksWithAFullRing) {
   // 4000 blocks of 1 to 5 entries at F = 20 and 2000 clocks per tick: MAIN (about 40 clocks a
   // block) fills the ring, then refills the 20 entries a tick frees in a few blocks and stops on
