@@ -217,22 +217,23 @@ Result simulate(const Point& start, const std::vector<Point>& blocks, const Opti
   const std::size_t beats = blocks.size() + 1;
   std::size_t offered = beats + 1;  // the beat the block inputs hold (none yet)
   // Watchdog: something must move (a block taken, an entry written, a sample out) at least once
-  // every few ticks. Tested at the top of every pass, so that it counts skipped clocks too: a
-  // skip that never ends (say, one over the tick's clock) throws here after about `patience`
-  // clocks instead of hanging.
+  // every few ticks. Tested after every evaluated clock and after every skip, so that it counts
+  // skipped clocks too: a skip that never ends (say, one over the tick's clock) throws after
+  // about `patience` clocks instead of hanging.
   const std::uint64_t patience = 16ull * period + 100000;
   std::uint64_t last_progress = 0;
   std::uint32_t last_written = 0;
   std::uint64_t phase = 0;  // clocks into the current sampling period
+  const auto stalled = [&]() {
+    throw std::runtime_error(fmt::format(
+        "rtl: no progress for {} clocks at clock {} (status 0x{:02x}, {} entries written, "
+        "{} blocks of {} sent, {} samples)",
+        patience, bench.cycles() - cycle0, top.status, top.entries_written, next > 0 ? next - 1 : 0,
+        blocks.size(), result.trace.samples.size()));
+  };
 
   for (;;) {
     const std::uint64_t now = bench.cycles() - cycle0;
-    if (now - last_progress > patience)
-      throw std::runtime_error(fmt::format(
-          "rtl: no progress for {} clocks at clock {} (status 0x{:02x}, {} entries written, "
-          "{} blocks of {} sent, {} samples)",
-          patience, now, top.status, top.entries_written, next > 0 ? next - 1 : 0, blocks.size(),
-          result.trace.samples.size()));
     top.cycle_start = now == 0;
     top.tick_in = ++phase == period;
     if (phase == period) phase = 0;
@@ -272,6 +273,7 @@ Result simulate(const Point& start, const std::vector<Point>& blocks, const Opti
       // comes): count them and go on with the tick's clock.
       bench.skip(period - phase);
       phase = period - 1;
+      if (bench.cycles() - cycle0 - last_progress > patience) stalled();
       continue;
     }
     if (one_eval)
@@ -286,6 +288,7 @@ Result simulate(const Point& start, const std::vector<Point>& blocks, const Opti
       last_written = top.entries_written;
       last_progress = now;
     }
+    if (now - last_progress > patience) stalled();
   }
   result.clock_cycles = bench.cycles() - cycle0;
   result.evaluated_cycles = bench.evaluated() - evaluated0;
