@@ -76,7 +76,7 @@ TEST(RtlSkipIdle, ShortBlocksWithAFullRing) {
   // a full ring. When the DDA ends a segment just as the ring is full, it takes the next one and
   // the segment processor takes the next block at a clock where nothing else moves: an idle
   // clock with a block handshake, which a skip must not jump over. (Blocks of 5 entries each
-  // never end on a full ring at F = 20: every v is a multiple of 5, 8191 is not.)
+  // did not: the ring fills at consumed + 8191, every v is a multiple of 5, 8191 is not.)
   std::vector<Point> blocks;
   Point p = {0, 0, 0};
   for (int i = 1; i <= 4000; ++i) {
@@ -95,8 +95,8 @@ TEST(RtlSkipIdle, ShortBlocksWithAFullRing) {
 TEST(RtlSkipIdle, SingleStepBlocksOnAFullRing) {
   // One long block fills the ring (8100 entries in about as many clocks, while the ISR takes
   // F = 3 a tick), then 3000 blocks of one entry each (steps (1, 0, 0) and (1, 1, 0):
-  // round(sqrt(s)) = 1): MAIN (about 40 clocks a block) tops the ring up and then takes 3
-  // blocks a tick, each on a full ring (see ShortBlocksWithAFullRing).
+  // round(sqrt(s)) = 1): MAIN (about 40 clocks a block) tops the ring up and then takes about
+  // 3 blocks a tick, ending segments on a full ring (see ShortBlocksWithAFullRing).
   std::vector<Point> blocks = {{8100, 0, 0}};
   for (int i = 1; i <= 3000; ++i) blocks.push_back({8100 + i, i / 2, 0});
   bdda::rtl::Options options;
