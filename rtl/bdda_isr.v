@@ -126,7 +126,14 @@ module bdda_isr #(
 
   wire [MAX_TAPS_LOG2-1:0] taps_mask = ~({MAX_TAPS_LOG2{1'b1}} << cfg_taps_log2);
   localparam [15:0] FEED_MAX = `BDDA_FEED_MAX;  // F = 1..FEED_MAX (firmware/bdda_limits.h)
-  assign cfg_error = cfg_feed == 16'd0 || cfg_feed > FEED_MAX || {28'd0, cfg_taps_log2} > MAX_TAPS_LOG2;
+  // Registered: no output of the core is then combinational of an input, so that Verilator's
+  // model has no input region to evaluate at every clock (docs/fpga.md "Speed"). status[7]
+  // follows cfg_feed and cfg_taps_log2 one clock later; the check at the motion's start
+  // (ST_ARMED) comes thousands of clocks after reset.
+  reg cfg_bad;
+  always @(posedge clk)
+    cfg_bad <= cfg_feed == 16'd0 || cfg_feed > FEED_MAX || {28'd0, cfg_taps_log2} > MAX_TAPS_LOG2;
+  assign cfg_error = cfg_bad;
   assign moving = state >= ST_READY && state <= ST_EMIT;
   assign idle = (state == ST_ARMED || state == ST_DONE ||
                  (state == ST_READY && !(end_known && r == written))) &&
@@ -135,7 +142,17 @@ module bdda_isr #(
   wire in_tick = state >= ST_AVAIL && state <= ST_EMIT;
   wire take_tick = ticks_pending != 8'd0 && (state == ST_READY || state == ST_ARMED);
   wire finished = e_tick && r == w_tick;
-  wire [23:0] t_shifted = t_acc >> cfg_taps_log2;
+  // v = t >> n (contract §4 step 3), read in ST_SHIFT only (a function, not a wire of the input:
+  // see cfg_bad).
+  function automatic [15:0] average(input [23:0] t, input [3:0] n);
+    /* verilator lint_off UNUSEDSIGNAL */
+    reg [23:0] shifted;  // bits 23..16 are 0: t < 2^16 N
+    /* verilator lint_on UNUSEDSIGNAL */
+    begin
+      shifted = t >> n;
+      average = shifted[15:0];  // v <= F (the average of v_raw <= F, plus frac < N)
+    end
+  endfunction
 
   always @(posedge clk) begin
     if (out_valid && out_ready) out_valid <= 1'b0;
@@ -207,7 +224,7 @@ module bdda_isr #(
           state <= ST_SHIFT;
         end
         ST_SHIFT: begin
-          v     <= t_shifted[15:0];  // v <= F (the average of v_raw <= F, plus frac < N)
+          v     <= average(t_acc, cfg_taps_log2);
           frac  <= t_acc[MAX_TAPS_LOG2-1:0] & taps_mask;
           state <= ST_SELECT;
         end
@@ -240,7 +257,7 @@ module bdda_isr #(
     end
   end
 
-  wire unused_ok = &{1'b0, consumed, t_shifted[23:16]};
+  wire unused_ok = &{1'b0, consumed};
 endmodule
 
 `default_nettype wire
