@@ -221,16 +221,21 @@ module bdda_top #(
   //   1. never overwritten ahead of r: entry n is written only while n - consumed <= B - 1;
   //   2. r <= w: the ISR's r and r_raw never pass the entries written;
   //   3. no read of an unwritten entry: the reader fetches entry n only when n <= w.
+  // The three are tested together first, so that a clock where all hold (every clock of a
+  // correct design) costs one test; the assertions then name the one that failed.
   wire [31:0] consumed_now = isr.reader.consumed;
   wire [31:0] fetched_now = isr.reader.fetched;
+  wire ring_ok = !step_valid || written + 32'd1 - consumed_now <= {{(31 - RING_LOG2) {1'b0}}, FULL};
+  wire r_ok = isr.r <= written && isr.r_raw <= written;
+  wire read_ok = !ring_re || fetched_now + 32'd1 <= written;
   always @(posedge clk) begin
-    if (!rst) begin
-      assert (!step_valid || written + 32'd1 - consumed_now <= {{(31 - RING_LOG2) {1'b0}}, FULL})
+    if (!rst && !(ring_ok && r_ok && read_ok)) begin
+      assert (ring_ok)
       else $error("bdda_top: ring overwritten ahead of r: entry %0d written, %0d consumed",
                   written + 32'd1, consumed_now);
-      assert (isr.r <= written && isr.r_raw <= written)
+      assert (r_ok)
       else $error("bdda_top: r %0d or r_raw %0d beyond w %0d", isr.r, isr.r_raw, written);
-      assert (!ring_re || fetched_now + 32'd1 <= written)
+      assert (read_ok)
       else $error("bdda_top: entry %0d read before it was written (w %0d)", fetched_now + 32'd1,
                   written);
     end

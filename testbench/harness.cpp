@@ -204,12 +204,14 @@ Result simulate(const Point& start, const std::vector<Point>& blocks, const Opti
   const std::uint64_t cycle0 = bench.cycles();
   const std::uint64_t evaluated0 = bench.evaluated();
   const std::uint64_t evals0 = bench.evals();
-  const bool skip_idle = o.skip_idle && o.fst_path.empty() && o.out_ready_percent == 100;
+  const bool always_ready = o.out_ready_percent == 100;
+  const bool skip_idle = o.skip_idle && o.fst_path.empty() && always_ready;
   // One eval per clock (Bench::rise_only) unless waves are written (they show both edges).
   const bool one_eval = o.one_eval_per_clock && o.fst_path.empty() && Bench<Top>::kOneEvalPerClock;
 
   std::mt19937 random(o.seed);
   std::uniform_int_distribution<int> percent(1, 100);
+  top.out_ready = always_ready;
   Result result;
   result.clocks_per_tick = period;
   result.block_clocks.reserve(blocks.size() + 1);
@@ -251,7 +253,8 @@ Result simulate(const Point& start, const std::vector<Point>& blocks, const Opti
         top.blk_valid = 0;
       }
     }
-    top.out_ready = o.out_ready_percent == 100 || percent(random) <= o.out_ready_percent;
+    // Drawn per clock only for a consumer that is not always ready (set once below otherwise).
+    if (!always_ready) top.out_ready = percent(random) <= o.out_ready_percent;
     // The outputs read below depend on the registers only (idle too: bdda_top.v), so the last
     // eval left them as the edge will see them.
     if (!one_eval) bench.settle();
