@@ -173,6 +173,13 @@ module bdda_dpram_engine #(
   wire [15:0] feed_word = par[PAR_FEED[3:0]];
   // F (N + 1) = (F << n) + F, for F <= DP_FEED_MAX < 2^15 and n <= 15: below 2^31.
   wire [31:0] lag2 = ({17'd0, feed_word[14:0]} << taps_word[3:0]) + {17'd0, feed_word[14:0]};
+  // The budget check, registered: it is ready a clock after `par` changes, and both states that
+  // read it (S_CHECK, S_FEED_CHECK) come at least two clocks after the last write of `par`
+  // (S_PAR_STORE or S_FEED_STORE, then S_SEM_FREE and its S_ACCESS). Combinational, the shift,
+  // the 32-bit carry chain and the compare sat in front of every enable of the state machine,
+  // the board top's critical path (docs/fpga.md, "Synthesis, place and route").
+  reg over_budget;
+  always @(posedge clk) over_budget <= feed_word > `DP_FEED_MAX || lag2 > LAG_MAX;
   wire [15:0] blk_occupancy = rdata - blk_rd;
   wire [15:0] smp_occupancy = smp_wr - rdata;
   wire [15:0] blk_slot = `DP_BLK_RING_BASE + (((blk_rd & BLK_MASK) << 2) + ((blk_rd & BLK_MASK) << 1));
@@ -360,7 +367,7 @@ module bdda_dpram_engine #(
         S_SEM_FREE: access(1'b1, 1'b1, `DP_SEM_PARAMS, 16'd1, reload_feed ? S_FEED_HELD : S_CHECK);
         S_CHECK:
         if (taps_word > `DP_TAPS_LOG2_MAX || feed_word == 16'd0) fatal(`DP_E_PARAM, 16'd0);
-        else if (feed_word > `DP_FEED_MAX || lag2 > LAG_MAX) fatal(`DP_E_FEED_BUDGET, 16'd0);
+        else if (over_budget) fatal(`DP_E_FEED_BUDGET, 16'd0);
         else begin
           cfg_feed      <= feed_word;
           cfg_taps_log2 <= taps_word[3:0];
@@ -428,7 +435,7 @@ module bdda_dpram_engine #(
           feed_pending  <= 1'b0;
           feed_boundary <= 1'b0;
           if (feed_word == 16'd0) fatal(`DP_E_PARAM, 16'd0);
-          else if (feed_word > `DP_FEED_MAX || lag2 > LAG_MAX) fatal(`DP_E_FEED_BUDGET, 16'd0);
+          else if (over_budget) fatal(`DP_E_FEED_BUDGET, 16'd0);
           else begin
             cfg_feed <= feed_word;
             state    <= S_DISPATCH;
