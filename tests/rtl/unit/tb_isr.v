@@ -30,6 +30,31 @@ module tb_isr;
       .underruns(underruns), .tick_overruns(tick_overruns),
       .stream_overflows(stream_overflows), .idle(idle));
 
+  // Three ISRs with a bad configuration (F = 0, F = 32768 above firmware/bdda_limits.h's 32767,
+  // n = 3 above MAX_TAPS_LOG2 = 2), on the same clock, ticks and cycle start: each must report
+  // cfg_error and never move (contract §5: the configuration is checked at the motion's start).
+  wire [2:0] bad_error, bad_moving, bad_done, bad_valid;
+  bdda_isr #(.RING_LOG2(8), .MAX_TAPS_LOG2(2)) feed_zero (
+      .clk(clk), .rst(rst), .tick(tick), .cycle_start(cycle_start), .cfg_feed(16'd0),
+      .cfg_taps_log2(4'd1), .written(32'd100), .end_known(1'b1), .start_valid(start_valid),
+      .start_x(32'd0), .start_y(32'd0), .start_z(32'd0), .ring_rdata(6'd1), .out_ready(1'b1),
+      .out_valid(bad_valid[0]), .moving(bad_moving[0]), .done(bad_done[0]),
+      .cfg_error(bad_error[0]));
+  bdda_isr #(.RING_LOG2(8), .MAX_TAPS_LOG2(2)) feed_over (
+      .clk(clk), .rst(rst), .tick(tick), .cycle_start(cycle_start), .cfg_feed(16'd32768),
+      .cfg_taps_log2(4'd1), .written(32'd100), .end_known(1'b1), .start_valid(start_valid),
+      .start_x(32'd0), .start_y(32'd0), .start_z(32'd0), .ring_rdata(6'd1), .out_ready(1'b1),
+      .out_valid(bad_valid[1]), .moving(bad_moving[1]), .done(bad_done[1]),
+      .cfg_error(bad_error[1]));
+  bdda_isr #(.RING_LOG2(8), .MAX_TAPS_LOG2(2)) taps_over (
+      .clk(clk), .rst(rst), .tick(tick), .cycle_start(cycle_start), .cfg_feed(16'd11),
+      .cfg_taps_log2(4'd3), .written(32'd100), .end_known(1'b1), .start_valid(start_valid),
+      .start_x(32'd0), .start_y(32'd0), .start_z(32'd0), .ring_rdata(6'd1), .out_ready(1'b1),
+      .out_valid(bad_valid[2]), .moving(bad_moving[2]), .done(bad_done[2]),
+      .cfg_error(bad_error[2]));
+  integer bad_activity = 0;
+  always @(posedge clk) if (!rst && (bad_valid != 3'b000 || bad_moving != 3'b000)) bad_activity = 1;
+
   integer errors = 0, samples = 0, i, expected_r, expected_v;
   always @(posedge clk) if (out_valid) begin
     samples = samples + 1;
@@ -62,6 +87,11 @@ module tb_isr;
         cfg_error || !idle) begin
       $display("FAIL isr: %0d samples, done %b, underruns %0d, overruns %0d, idle %b", samples,
                done, underruns, tick_overruns, idle);
+      errors = errors + 1;
+    end
+    if (bad_error != 3'b111 || bad_activity != 0 || bad_done != 3'b000) begin
+      $display("FAIL isr bad configuration: cfg_error %b, moved %0d, done %b", bad_error,
+               bad_activity, bad_done);
       errors = errors + 1;
     end
     if (errors == 0) $display("PASS tb_isr");
