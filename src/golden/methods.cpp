@@ -112,6 +112,14 @@ Trace run_buffered_dda(const Program& program, std::int32_t feed, int taps) {
   return trace;
 }
 
+Trace golden_of_blocks(const Point& start, const std::vector<Point>& blocks, std::int32_t feed,
+                       int taps) {
+  Program program;
+  program.points.push_back(start);
+  program.points.insert(program.points.end(), blocks.begin(), blocks.end());
+  return run_buffered_dda(program, feed, taps);
+}
+
 Trace run_refword(const Program& program, std::int32_t feed) {
   double ticks = 0;
   for (std::size_t m = 1; m < program.points.size(); ++m) {

@@ -27,14 +27,6 @@ const char* to_string(Check c) {
   return "?";
 }
 
-Trace golden_of_blocks(const Point& start, const std::vector<Point>& blocks, std::int32_t feed,
-                       int taps) {
-  Program program;
-  program.points.push_back(start);
-  for (const auto& b : blocks) program.points.push_back(b);
-  return run_buffered_dda(program, feed, taps);
-}
-
 namespace {
 bool oversize(const Point& a, const Point& b) {
   for (int i = 0; i < 3; ++i)

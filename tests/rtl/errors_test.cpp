@@ -127,9 +127,8 @@ TEST(RtlHarness, AutoPeriodCoversShortBlocks) {
   const auto rtl = bdda::rtl::run_blocks({0, 0, 0}, blocks, options);
   EXPECT_EQ(rtl.clocks_per_tick, 1128u);
   EXPECT_EQ(rtl.underruns, 0);
-  std::vector<Point> points = {{0, 0, 0}};
-  points.insert(points.end(), blocks.begin(), blocks.end());
-  EXPECT_EQ(bdda::first_divergence(golden(points, 100, 4), rtl.trace), "");
+  EXPECT_EQ(bdda::first_divergence(bdda::golden_of_blocks({0, 0, 0}, blocks, 100, 4), rtl.trace),
+            "");
 }
 
 TEST(RtlErrors, HarnessRefusesWhatTheRtlCannotTake) {

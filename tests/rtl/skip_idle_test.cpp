@@ -62,14 +62,6 @@ bdda::rtl::Result expect_skipping_invisible(const Point& start, const std::vecto
   return skipping;
 }
 
-bdda::Trace golden(const Point& start, const std::vector<Point>& blocks, std::int32_t feed,
-                   int taps) {
-  bdda::Program program;
-  program.points = {start};
-  program.points.insert(program.points.end(), blocks.begin(), blocks.end());
-  return bdda::run_buffered_dda(program, feed, taps);
-}
-
 TEST(RtlSkipIdle, ShortBlocksWithAFullRing) {
   // 4000 blocks of 1 to 5 entries at F = 20 and 2000 clocks per tick: MAIN (about 40 clocks a
   // block) fills the ring, then refills the 20 entries a tick frees in a few blocks and stops on
@@ -89,7 +81,7 @@ TEST(RtlSkipIdle, ShortBlocksWithAFullRing) {
   options.taps = 4;
   options.clocks_per_tick = 2000;
   const auto r = expect_skipping_invisible({0, 0, 0}, blocks, options);
-  EXPECT_EQ(bdda::first_divergence(golden({0, 0, 0}, blocks, 20, 4), r.trace), "");
+  EXPECT_EQ(bdda::first_divergence(bdda::golden_of_blocks({0, 0, 0}, blocks, 20, 4), r.trace), "");
 }
 
 TEST(RtlSkipIdle, SingleStepBlocksOnAFullRing) {
@@ -104,7 +96,7 @@ TEST(RtlSkipIdle, SingleStepBlocksOnAFullRing) {
   options.taps = 2;
   options.clocks_per_tick = 300;
   const auto r = expect_skipping_invisible({0, 0, 0}, blocks, options);
-  EXPECT_EQ(bdda::first_divergence(golden({0, 0, 0}, blocks, 3, 2), r.trace), "");
+  EXPECT_EQ(bdda::first_divergence(bdda::golden_of_blocks({0, 0, 0}, blocks, 3, 2), r.trace), "");
 }
 
 TEST(RtlSkipIdle, PaperCase) {

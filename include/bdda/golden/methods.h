@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "bdda/golden/program.h"
 #include "bdda/golden/trace.h"
@@ -33,6 +34,10 @@ BlockPlan plan_blocks(const Program& program);
 
 // Contract §3-§4 with an infinitely fast MAIN (the trace does not depend on timing).
 Trace run_buffered_dda(const Program& program, std::int32_t feed, int taps);
+// The same for the host's stream as given: P0 = start, then each block's end point (no
+// splitting: every block within contract §2).
+Trace golden_of_blocks(const Point& start, const std::vector<Point>& blocks, std::int32_t feed,
+                       int taps);
 // Contract §6: reference-word interpolation (paper Eqs. 6-8), one segment at a time.
 Trace run_refword(const Program& program, std::int32_t feed);
 // Contract §6: real-time NURBS with the two-term Taylor expansion of u(t) (paper Eq. 23).

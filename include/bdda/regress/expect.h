@@ -44,9 +44,6 @@ struct Prepared {
 Prepared prepare(const Case& c);
 Expected expected(const Prepared& p, const std::string& path);
 
-// The golden trace of start + blocks as given (no splitting: every block within contract §2).
-Trace golden_of_blocks(const Point& start, const std::vector<Point>& blocks, std::int32_t feed,
-                       int taps);
 // The host's commands of a case that do not fit the controller's state (docs/dpram-protocol.md
 // "When the DSP acts"): 0 none, 1 the cycle-start word, 2 the command sent during motion.
 int bad_command_at(const Case& c);
