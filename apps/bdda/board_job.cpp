@@ -73,10 +73,6 @@ sc_core::sc_time time_limit(sc_core::sc_time timer_period, std::size_t golden_ti
          sc_core::sc_time(1, sc_core::SC_SEC);
 }
 
-void check_ring_budget(std::int32_t feed, int taps) {
-  limits::check_timed_run(feed, taps);
-}
-
 bool dsp_failed(const sc::BoardRun& r) {
   return !r.dsp_error.empty() || r.host.stop != sc::HostStop::done || r.lost_timer_interrupts > 0;
 }

@@ -40,10 +40,6 @@ sc_core::sc_time time_limit(sc_core::sc_time timer_period, std::size_t golden_ti
 BoardJob make_job(const Program& program, std::int32_t feed, int taps, double dt_ms,
                   double clock_mhz, std::size_t expected_ticks);
 
-// What the board runs (F, N and the DSP's ring budget F (N + 1) / 2 <= B - 1, docs/contract.md
-// §5), checked before it runs: limits::check_timed_run, the wording every path shares.
-void check_ring_budget(std::int32_t feed, int taps);
-
 // The DSP did not finish cleanly: the ISS stopped, the host did not see DONE, or a timer
 // interrupt was lost (Adsp21062::lost_interrupts).
 bool dsp_failed(const sc::BoardRun& r);

@@ -18,6 +18,7 @@
 #include "bdda/golden/methods.h"
 #include "bdda/golden/trace.h"
 #include "bdda/io/output_file.h"
+#include "bdda/limits.h"
 #include "bdda_firmware_paths.h"
 #include "board/board_run.h"
 #include "board_fpga.h"
@@ -108,7 +109,7 @@ bdda::cli::Command reg("board", [](CLI::App& app) {
                              {{"--vcd", args->vcd}, {"--flags-csv", args->flags_csv}});
     const auto job = bdda::cli::load_job(args->motion);
     // The bound of firmware/bdda.asm's ring; another image (--firmware) answers for itself.
-    if (args->firmware.empty()) bdda::cli::check_ring_budget(job.feed, job.taps);
+    if (args->firmware.empty()) bdda::limits::check_timed_run(job.feed, job.taps);
     const auto golden = bdda::run_buffered_dda(job.program, job.feed, job.taps);
     auto board = make_job(job.program, job.feed, job.taps, job.dt_ms, args->clock_mhz,
                           golden.samples.size());

@@ -11,6 +11,7 @@
 #include "bdda/golden/feed_filter.h"
 #include "bdda/golden/methods.h"
 #include "bdda/golden/trace.h"
+#include "bdda/limits.h"
 #include "bdda/rtl/fst_output.h"
 #include "board_fpga.h"
 #include "board_job.h"
@@ -84,7 +85,7 @@ void run_fpga_board_command(const MotionOptions& motion, double clock_mhz, const
                           " clocks would be shorter than the IDT7024's access time of " +
                           config.dpram_access.to_string());
   const Job job = load_job(motion);
-  check_ring_budget(job.feed, job.taps);  // the engine's own check is the same (docs/fpga.md)
+  limits::check_timed_run(job.feed, job.taps);  // the engine's own check is the same (docs/fpga.md)
   const Trace golden = run_buffered_dda(job.program, job.feed, job.taps);
 
   config.timer_period = sc_core::sc_time(std::round(job.dt_ms * 1e9), sc_core::SC_PS);

@@ -43,11 +43,6 @@ Random case_stream(std::uint64_t seed, std::uint64_t k) {
   return per_case;
 }
 
-std::int32_t ring_lag_feed_max(int taps) {
-  // F (N + 1) / 2 <= B - 1 (docs/contract.md §5), and F <= DP_FEED_MAX.
-  return limits::ring_feed_limit(taps);
-}
-
 bool in_shard(std::uint64_t k, std::uint64_t shard, std::uint64_t shards) {
   return shards == 0 || k % shards == shard;
 }
@@ -106,7 +101,7 @@ void draw_timing(Random& r, Case& c) {
 
 void draw_taps_and_feed(Random& r, Case& c, int max_log2 = 8) {
   c.taps = 1 << r.uniform(0, max_log2);
-  c.feed = draw_feed(r, std::min({ring_lag_feed_max(c.taps), kCampaignFeedTop,
+  c.feed = draw_feed(r, std::min({limits::ring_feed_limit(c.taps), kCampaignFeedTop,
                                   dsp_speed_feed_max(c.board.dsp_clock_mhz, c.dt_ms)}));
 }
 
@@ -253,7 +248,7 @@ void bad_command_case(Random& r, Case& c) {
 void starve_case(Random& r, Case& c) {
   c.kind = "starve";
   c.taps = 1 << r.uniform(0, 4);
-  const std::int32_t max = std::min({ring_lag_feed_max(c.taps), kCampaignFeedTop,
+  const std::int32_t max = std::min({limits::ring_feed_limit(c.taps), kCampaignFeedTop,
                                      dsp_speed_feed_max(c.board.dsp_clock_mhz, c.dt_ms)});
   c.feed = static_cast<std::int32_t>(r.uniform(std::min<std::int32_t>(200, max), max));
   Point p = random_start(r);
@@ -328,7 +323,8 @@ Case generate_case(std::uint64_t seed, std::uint64_t k) {
   } else if (pick < 69) {
     c.kind = "feed_budget";
     c.taps = 1 << r.uniform(3, 5);  // N = 8-32: the bound lies below DP_FEED_MAX
-    c.feed = static_cast<std::int32_t>(r.uniform(ring_lag_feed_max(c.taps) + 1, kCampaignFeedTop));
+    c.feed =
+        static_cast<std::int32_t>(r.uniform(limits::ring_feed_limit(c.taps) + 1, kCampaignFeedTop));
     // Long enough that the RTL core, which has no feed check, reaches full speed with blocks
     // left and underruns (docs/contract.md §5: more than B entries plus the filter's ramps).
     Point p = random_start(r);

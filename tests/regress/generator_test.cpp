@@ -9,6 +9,7 @@
 #include "bdda/golden/gcode.h"
 #include "bdda/golden/methods.h"
 #include "bdda/golden/program.h"
+#include "bdda/limits.h"
 #include "bdda/regress/expect.h"
 #include "bdda/regress/generator.h"
 
@@ -39,9 +40,9 @@ TEST(RegressGenerator, ShardsPartitionTheCases) {
 TEST(RegressGenerator, RingLagBoundIsTheContractsNumber) {
   // docs/contract.md §5: F (N + 1) / 2 <= 8191; N = 16: F <= 963 (963 * 17 = 16371 <= 16382,
   // 964 * 17 = 16388 > 16382). N = 1: 8191 (below DP_FEED_MAX = 32767, which binds nowhere).
-  EXPECT_EQ(ring_lag_feed_max(16), 963);
-  EXPECT_EQ(ring_lag_feed_max(256), 63);  // 63 * 257 = 16191; 64 * 257 = 16448
-  EXPECT_EQ(ring_lag_feed_max(1), 8191);
+  EXPECT_EQ(limits::ring_feed_limit(16), 963);
+  EXPECT_EQ(limits::ring_feed_limit(256), 63);  // 63 * 257 = 16191; 64 * 257 = 16448
+  EXPECT_EQ(limits::ring_feed_limit(1), 8191);
 }
 
 TEST(RegressGenerator, EveryKindAppearsAndStaysInItsRanges) {

@@ -145,10 +145,10 @@ TEST(RtlErrors, HarnessRefusesWhatTheRtlCannotTake) {
 TEST(RtlErrors, HarnessRefusesAFeedTheRingCannotHoldAndATooShortPeriod) {
   // F (N + 1) / 2 <= B - 1 = 8191 (docs/contract.md §5): at N = 16, F = 963 gives 8185.5 and
   // runs, F = 964 gives 8194 and is refused; at N = 256 the bound is 16382 / 257 = 63.
-  EXPECT_TRUE(bdda::rtl::within_ring_budget(963, 16));
-  EXPECT_FALSE(bdda::rtl::within_ring_budget(964, 16));
-  EXPECT_TRUE(bdda::rtl::within_ring_budget(63, 256));
-  EXPECT_FALSE(bdda::rtl::within_ring_budget(64, 256));
+  EXPECT_TRUE(bdda::limits::within_ring(963, 16));
+  EXPECT_FALSE(bdda::limits::within_ring(964, 16));
+  EXPECT_TRUE(bdda::limits::within_ring(63, 256));
+  EXPECT_FALSE(bdda::limits::within_ring(64, 256));
   bdda::rtl::Options options;
   options.feed = 964;
   try {

@@ -24,10 +24,6 @@ class Random {
 // The stream of case k: splitmix64 of S and k mixed, independent of every other case.
 Random case_stream(std::uint64_t seed, std::uint64_t k);
 
-// Contract §5 ring-lag bound for the ring of B entries: the largest F with F (N + 1) / 2 <= B - 1,
-// at most DP_FEED_MAX (limits::ring_feed_limit).
-std::int32_t ring_lag_feed_max(int taps);
-
 Case generate_case(std::uint64_t seed, std::uint64_t k);
 
 // Shard i of n (0 <= i < n) runs the cases k with k mod n = i (docs/regress.md).

@@ -98,9 +98,5 @@ inline constexpr std::uint32_t kIsrClocks = 16;
 inline std::uint32_t min_clocks_per_tick(std::int32_t feed) {
   return static_cast<std::uint32_t>(feed) + kIsrClocks;
 }
-// The ring's budget (docs/contract.md §5): F (N + 1) / 2 <= B - 1, i.e. F (N + 1) <= 2 (B - 1).
-inline bool within_ring_budget(std::int32_t feed, int taps) {
-  return limits::within_ring(feed, taps);
-}
 
 }  // namespace bdda::rtl
