@@ -63,14 +63,17 @@ include(GoogleTest)
 
 # The limits (B as log2, taps as log2, feed, block |delta|) from their one definition,
 # firmware/bdda_limits.h: CMake variables BDDA_RING_LOG2, BDDA_TAPS_LOG2_MAX, ... for the
-# Verilator and Yosys parameters (docs/contract.md §5, table of limits).
+# Verilator and Yosys parameters (docs/contract.md §5, table of limits), their names in
+# BDDA_LIMIT_NAMES (rtl/fpga/dpram_protocol_vh.cmake writes them as Verilog defines).
 file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/firmware/bdda_limits.h bdda_limit_lines
      REGEX "^#define BDDA_[A-Z0-9_]+ ")
+set(BDDA_LIMIT_NAMES "")
 foreach(line IN LISTS bdda_limit_lines)
   if(NOT line MATCHES "^#define (BDDA_[A-Z0-9_]+) +([0-9]+)( |/|$)")
     message(FATAL_ERROR "firmware/bdda_limits.h: not a plain decimal define: ${line}")
   endif()
   set(${CMAKE_MATCH_1} ${CMAKE_MATCH_2})
+  list(APPEND BDDA_LIMIT_NAMES ${CMAKE_MATCH_1})
 endforeach()
 foreach(limit BDDA_RING_LOG2 BDDA_TAPS_LOG2_MAX BDDA_FEED_MAX BDDA_BLOCK_DELTA_MAX)
   if(NOT DEFINED ${limit})

@@ -35,10 +35,9 @@ set(BDDA_FPGA_SOURCES ${BDDA_RTL_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/fpga/bdda_
 set(BDDA_RTL_INCLUDE_DIR ${PROJECT_BINARY_DIR}/rtl_generated CACHE INTERNAL "generated Verilog headers")
 set(BDDA_DPRAM_H ${PROJECT_SOURCE_DIR}/firmware/dpram_protocol.h)
 set(BDDA_DPRAM_VH ${BDDA_RTL_INCLUDE_DIR}/bdda_dpram_protocol.vh)
-set(BDDA_LIMITS_H ${PROJECT_SOURCE_DIR}/firmware/bdda_limits.h)
 set(BDDA_LIMITS_VH ${BDDA_RTL_INCLUDE_DIR}/bdda_limits.vh CACHE INTERNAL "")
 include(${CMAKE_CURRENT_SOURCE_DIR}/fpga/dpram_protocol_vh.cmake)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${BDDA_DPRAM_H} ${BDDA_LIMITS_H})
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${BDDA_DPRAM_H})
 # The parameters every build of the core gets (the harness's model, lint, gate netlist): the
 # ring and the taps of firmware/bdda_limits.h, ticks from tick_in.
 set(BDDA_CORE_PARAMETERS -GCLOCKS_PER_TICK=0 -GRING_LOG2=${BDDA_RING_LOG2}
