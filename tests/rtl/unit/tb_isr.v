@@ -33,25 +33,21 @@ module tb_isr;
   // Three ISRs with a bad configuration (F = 0, F = 32768 above firmware/bdda_limits.h's 32767,
   // n = 3 above MAX_TAPS_LOG2 = 2), on the same clock, ticks and cycle start: each must report
   // cfg_error and never move (contract §5: the configuration is checked at the motion's start).
+  // Instance g gets F = BAD_FEED[g] and n = BAD_TAPS[g].
+  localparam [47:0] BAD_FEED = {16'd11, 16'd32768, 16'd0};
+  localparam [11:0] BAD_TAPS = {4'd3, 4'd1, 4'd1};
   wire [2:0] bad_error, bad_moving, bad_done, bad_valid;
-  bdda_isr #(.RING_LOG2(8), .MAX_TAPS_LOG2(2)) feed_zero (
-      .clk(clk), .rst(rst), .tick(tick), .cycle_start(cycle_start), .cfg_feed(16'd0),
-      .cfg_taps_log2(4'd1), .written(32'd100), .end_known(1'b1), .start_valid(start_valid),
-      .start_x(32'd0), .start_y(32'd0), .start_z(32'd0), .ring_rdata(6'd1), .out_ready(1'b1),
-      .out_valid(bad_valid[0]), .moving(bad_moving[0]), .done(bad_done[0]),
-      .cfg_error(bad_error[0]));
-  bdda_isr #(.RING_LOG2(8), .MAX_TAPS_LOG2(2)) feed_over (
-      .clk(clk), .rst(rst), .tick(tick), .cycle_start(cycle_start), .cfg_feed(16'd32768),
-      .cfg_taps_log2(4'd1), .written(32'd100), .end_known(1'b1), .start_valid(start_valid),
-      .start_x(32'd0), .start_y(32'd0), .start_z(32'd0), .ring_rdata(6'd1), .out_ready(1'b1),
-      .out_valid(bad_valid[1]), .moving(bad_moving[1]), .done(bad_done[1]),
-      .cfg_error(bad_error[1]));
-  bdda_isr #(.RING_LOG2(8), .MAX_TAPS_LOG2(2)) taps_over (
-      .clk(clk), .rst(rst), .tick(tick), .cycle_start(cycle_start), .cfg_feed(16'd11),
-      .cfg_taps_log2(4'd3), .written(32'd100), .end_known(1'b1), .start_valid(start_valid),
-      .start_x(32'd0), .start_y(32'd0), .start_z(32'd0), .ring_rdata(6'd1), .out_ready(1'b1),
-      .out_valid(bad_valid[2]), .moving(bad_moving[2]), .done(bad_done[2]),
-      .cfg_error(bad_error[2]));
+  genvar g;
+  generate
+    for (g = 0; g < 3; g = g + 1) begin : bad
+      bdda_isr #(.RING_LOG2(8), .MAX_TAPS_LOG2(2)) dut (
+          .clk(clk), .rst(rst), .tick(tick), .cycle_start(cycle_start),
+          .cfg_feed(BAD_FEED[16*g+:16]), .cfg_taps_log2(BAD_TAPS[4*g+:4]), .written(32'd100),
+          .end_known(1'b1), .start_valid(start_valid), .start_x(32'd0), .start_y(32'd0),
+          .start_z(32'd0), .ring_rdata(6'd1), .out_ready(1'b1), .out_valid(bad_valid[g]),
+          .moving(bad_moving[g]), .done(bad_done[g]), .cfg_error(bad_error[g]));
+    end
+  endgenerate
   integer bad_activity = 0;
   always @(posedge clk) if (!rst && (bad_valid != 3'b000 || bad_moving != 3'b000)) bad_activity = 1;
 
