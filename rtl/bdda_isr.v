@@ -44,7 +44,7 @@ module bdda_isr #(
     // status
     output wire                 moving,
     output wire                 done,
-    output wire                 cfg_error,
+    output reg                  cfg_error,
     output reg  [         31:0] underruns,
     output reg  [         31:0] tick_overruns,
     output reg  [         31:0] stream_overflows,
@@ -130,10 +130,8 @@ module bdda_isr #(
   // model has no input region to evaluate at every clock (docs/fpga.md "Speed"). status[7]
   // follows cfg_feed and cfg_taps_log2 one clock later; the check at the motion's start
   // (ST_ARMED) comes thousands of clocks after reset.
-  reg cfg_bad;
   always @(posedge clk)
-    cfg_bad <= cfg_feed == 16'd0 || cfg_feed > FEED_MAX || {28'd0, cfg_taps_log2} > MAX_TAPS_LOG2;
-  assign cfg_error = cfg_bad;
+    cfg_error <= cfg_feed == 16'd0 || cfg_feed > FEED_MAX || {28'd0, cfg_taps_log2} > MAX_TAPS_LOG2;
   assign moving = state >= ST_READY && state <= ST_EMIT;
   assign idle = (state == ST_ARMED || state == ST_DONE ||
                  (state == ST_READY && !(end_known && r == written))) &&
@@ -143,7 +141,7 @@ module bdda_isr #(
   wire take_tick = ticks_pending != 8'd0 && (state == ST_READY || state == ST_ARMED);
   wire finished = e_tick && r == w_tick;
   // v = t >> n (contract §4 step 3), read in ST_SHIFT only (a function, not a wire of the input:
-  // see cfg_bad).
+  // see cfg_error).
   function automatic [15:0] average(input [23:0] t, input [3:0] n);
     /* verilator lint_off UNUSEDSIGNAL */
     reg [23:0] shifted;  // bits 23..16 are 0: t < 2^16 N
